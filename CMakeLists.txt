@@ -32,9 +32,7 @@ if(SHCLIP_BUILD_TESTS)
 endif()
 add_subdirectory(cpu_reference)
 add_subdirectory(glsl)
-if(SHCLIP_BUILD_GPU_BACKENDS)
-  add_subdirectory(host)
-endif()
+add_subdirectory(host)  # the GPU backends inside it stay behind SHCLIP_BUILD_GPU_BACKENDS
 
 if(SHCLIP_BUILD_TOOLS)
   add_subdirectory(tools)

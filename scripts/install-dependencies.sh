@@ -7,9 +7,14 @@ packages=(
   build-essential cmake ninja-build pkg-config python3
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   glslang-tools
+  # host/: glTF scenes, host math, image files
+  libtinygltf-dev libglm-dev libopenimageio-dev
+  # the OpenGL (EGL) and Vulkan backends: headers, loaders, and the software drivers llvmpipe and
+  # lavapipe that run them on a machine without a GPU
+  libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
+  # the fuzz targets (libFuzzer)
+  clang libclang-rt-14-dev
 )
-# Building with -DSHCLIP_BUILD_GPU_BACKENDS=ON (not the default yet) also needs:
-#   libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
 
 missing=()
 for package in "${packages[@]}"; do
