@@ -11,6 +11,8 @@ add_library(shclip STATIC
   polygon_integrator.cpp
   zonal_lobes.cpp
   ground_truth.cpp
+  ggx_brdf.cpp
+  ltc.cpp
 )
 add_library(shclip::shclip ALIAS shclip)
 target_include_directories(shclip PUBLIC
@@ -40,12 +42,23 @@ if(SHCLIP_BUILD_TESTS)
     polygon_integrator_test
     zonal_lobes_test
     ground_truth_test
+    ggx_brdf_test
+    ltc_test
   )
   foreach(test_name IN LISTS SHCLIP_UNIT_TESTS)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip GTest::gtest_main)
     gtest_discover_tests(${test_name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endforeach()
+  # LTC: the unit tests read the committed table; the accuracy half (label accuracy) compares LTC
+  # with the ground truth on polygon lights.
+  set(SHCLIP_LTC_TABLE_DEFINITION SHCLIP_LTC_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/ltc/ggx_ltc_64x64.csv")
+  target_compile_definitions(ltc_test PRIVATE ${SHCLIP_LTC_TABLE_DEFINITION})
+  target_compile_definitions(ggx_brdf_test PRIVATE ${SHCLIP_LTC_TABLE_DEFINITION})
+  add_executable(ltc_accuracy_test ltc_test.cpp)
+  target_compile_definitions(ltc_accuracy_test PRIVATE ${SHCLIP_LTC_TABLE_DEFINITION} SHCLIP_LTC_ACCURACY_SUITE)
+  target_link_libraries(ltc_accuracy_test PRIVATE shclip GTest::gtest_main)
+  gtest_discover_tests(ltc_accuracy_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
   # The accuracy suite: both integrators against the ground truth on random polygons.
   add_executable(accuracy_test accuracy_test.cpp)
   target_link_libraries(accuracy_test PRIVATE shclip_testing GTest::gtest_main)

@@ -5,6 +5,7 @@ add_subdirectory(shclip_cli)
 add_subdirectory(sample_table)
 add_subdirectory(accuracy_table)
 add_subdirectory(generate_glsl_tables)
+add_subdirectory(fit_ltc)
 add_subdirectory(make_scenes)
 
 if(SHCLIP_BUILD_BENCHMARKS)

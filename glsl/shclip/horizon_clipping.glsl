@@ -15,25 +15,29 @@
 #ifndef SHCLIP_CLIP_POLYGON_TO_HEMISPHERE
 #define SHCLIP_CLIP_POLYGON_TO_HEMISPHERE
 ShclipPolygon shclip_clip_polygon_to_hemisphere(ShclipPolygon polygon, vec3 normal) {
+  // No early return inside the loop (see shclip_make_polygon). A clipped polygon of n vertices
+  // has at most 4n/3 vertices (kept ones plus two crossings per run of kept ones), within the
+  // capacity; the size check below only guards the writes.
   ShclipPolygon clipped = shclip_empty_polygon();
-  if (!shclip_is_finite(normal) || (normal.x == 0.0 && normal.y == 0.0 && normal.z == 0.0)) return clipped;
-  vec3 n = shclip_rescale_by_power_of_two(normal);
+  bool valid_normal = shclip_is_finite(normal) && !(normal.x == 0.0 && normal.y == 0.0 && normal.z == 0.0);
+  vec3 n = shclip_rescale_by_power_of_two(valid_normal ? normal : vec3(0.0, 0.0, 1.0));
   int size = 0;
-  for (int i = 0; i < polygon.size; ++i) {
+  int count = valid_normal ? polygon.size : 0;
+  for (int i = 0; i < count; ++i) {
     vec3 a = polygon.vertices[i];
-    vec3 b = polygon.vertices[shclip_next_vertex_index(i, polygon.size)];
+    vec3 b = polygon.vertices[shclip_next_vertex_index(i, count)];
     float height_a = shclip_dot(n, a), height_b = shclip_dot(n, b);
     if (height_a >= 0.0) {
-      if (size == SHCLIP_MAX_CLIPPED_POLYGON_VERTICES) return shclip_empty_polygon();
-      clipped.vertices[size++] = a;
+      if (size < SHCLIP_MAX_CLIPPED_POLYGON_VERTICES) clipped.vertices[size] = a;
+      ++size;
     }
     if ((height_a > 0.0 && height_b < 0.0) || (height_a < 0.0 && height_b > 0.0)) {
-      if (size == SHCLIP_MAX_CLIPPED_POLYGON_VERTICES) return shclip_empty_polygon();
       float t = height_a / (height_a - height_b);
-      clipped.vertices[size++] = shclip_rescale_by_power_of_two(a + t * (b - a));
+      if (size < SHCLIP_MAX_CLIPPED_POLYGON_VERTICES) clipped.vertices[size] = shclip_rescale_by_power_of_two(a + t * (b - a));
+      ++size;
     }
   }
-  clipped.size = size < 3 ? 0 : size;
+  clipped.size = size < 3 || size > SHCLIP_MAX_CLIPPED_POLYGON_VERTICES ? 0 : size;
   return clipped;
 }
 #endif

@@ -55,22 +55,25 @@ int shclip_next_vertex_index(int i, int size) {
 #ifndef SHCLIP_MAKE_POLYGON
 #define SHCLIP_MAKE_POLYGON
 ShclipPolygon shclip_make_polygon(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count) {
+  // Written without early returns from inside loops: shader compilers for CPUs (llvmpipe,
+  // lavapipe) turn each into masked copies of the whole polygon, which made this function alone
+  // cost ~10 s of compile time there. An invalid polygon gets size 0 (vertices unspecified).
   ShclipPolygon polygon = shclip_empty_polygon();
-  if (count < 3 || count > SHCLIP_MAX_POLYGON_VERTICES) return polygon;
-  for (int i = 0; i < count; ++i) {
+  bool valid = count >= 3 && count <= SHCLIP_MAX_POLYGON_VERTICES;
+  int n = clamp(count, 0, SHCLIP_MAX_POLYGON_VERTICES);
+  for (int i = 0; i < n; ++i) {
     vec3 v = vertices[i];
-    if (!shclip_is_finite(v)) return shclip_empty_polygon();
-    if (v.x == 0.0 && v.y == 0.0 && v.z == 0.0) return shclip_empty_polygon();
+    valid = valid && shclip_is_finite(v) && !(v.x == 0.0 && v.y == 0.0 && v.z == 0.0);
     polygon.vertices[i] = shclip_rescale_by_power_of_two(v);
   }
   // Antipodal consecutive vertices: the great-circle arc between them is not unique.
   float tolerance = 16.0 * SHCLIP_FLOAT_EPSILON;
-  for (int i = 0; i < count; ++i) {
+  for (int i = 0; i < n; ++i) {
     vec3 a = shclip_normalize(polygon.vertices[i]);
-    vec3 b = shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, count)]);
-    if (shclip_dot(a, b) < 0.0 && shclip_length(cross(a, b)) <= tolerance) return shclip_empty_polygon();
+    vec3 b = shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, n)]);
+    valid = valid && !(shclip_dot(a, b) < 0.0 && shclip_length(cross(a, b)) <= tolerance);
   }
-  polygon.size = count;
+  polygon.size = valid ? n : 0;
   return polygon;
 }
 #endif
@@ -90,11 +93,11 @@ ShclipPolygon shclip_reversed_polygon(ShclipPolygon polygon) {
 #ifndef SHCLIP_POLE_SEPARATES_POLYGON
 #define SHCLIP_POLE_SEPARATES_POLYGON
 bool shclip_pole_separates_polygon(ShclipPolygon polygon, vec3 pole) {
-  if (!(shclip_length(pole) > 0.0)) return false;
-  vec3 c = shclip_normalize(pole);
+  bool separates = shclip_length(pole) > 0.0;
+  vec3 c = shclip_normalize(separates ? pole : vec3(0.0, 0.0, 1.0));
   for (int i = 0; i < polygon.size; ++i)
-    if (!(shclip_dot(c, shclip_normalize(polygon.vertices[i])) > 0.0)) return false;
-  return true;
+    separates = separates && shclip_dot(c, shclip_normalize(polygon.vertices[i])) > 0.0;
+  return separates;
 }
 #endif
 
@@ -105,6 +108,7 @@ bool shclip_pole_separates_polygon(ShclipPolygon polygon, vec3 pole) {
 #ifndef SHCLIP_LIES_IN_OPEN_HEMISPHERE
 #define SHCLIP_LIES_IN_OPEN_HEMISPHERE
 bool shclip_lies_in_open_hemisphere(ShclipPolygon polygon) {
+  // Loops end on `found` instead of returning from inside them (see shclip_make_polygon).
   vec3 vertex_sum = vec3(0.0), vector_area = vec3(0.0);
   for (int i = 0; i < polygon.size; ++i) {
     vec3 a = shclip_normalize(polygon.vertices[i]);
@@ -112,17 +116,15 @@ bool shclip_lies_in_open_hemisphere(ShclipPolygon polygon) {
     vertex_sum += a;
     vector_area += cross(a, b);
   }
-  if (shclip_pole_separates_polygon(polygon, vertex_sum) ||
-      shclip_pole_separates_polygon(polygon, vector_area) ||
-      shclip_pole_separates_polygon(polygon, -vector_area))
-    return true;
-  for (int i = 0; i < polygon.size; ++i) {
-    if (shclip_pole_separates_polygon(polygon, polygon.vertices[i])) return true;
-    for (int j = i + 1; j < polygon.size; ++j)
-      if (shclip_pole_separates_polygon(polygon, shclip_normalize(polygon.vertices[i]) +
-                                                     shclip_normalize(polygon.vertices[j])))
-        return true;
+  bool found = shclip_pole_separates_polygon(polygon, vertex_sum) ||
+               shclip_pole_separates_polygon(polygon, vector_area) ||
+               shclip_pole_separates_polygon(polygon, -vector_area);
+  for (int i = 0; i < polygon.size && !found; ++i) {
+    found = shclip_pole_separates_polygon(polygon, polygon.vertices[i]);
+    for (int j = i + 1; j < polygon.size && !found; ++j)
+      found = shclip_pole_separates_polygon(polygon, shclip_normalize(polygon.vertices[i]) +
+                                                         shclip_normalize(polygon.vertices[j]));
   }
-  return false;
+  return found;
 }
 #endif

@@ -21,25 +21,30 @@ struct ShclipPolygonEdges {
 #ifndef SHCLIP_PREPARE_POLYGON_EDGES
 #define SHCLIP_PREPARE_POLYGON_EDGES
 ShclipPolygonEdges shclip_prepare_polygon_edges(ShclipPolygon polygon) {
+  // Straight-line loop body, no early return or continue (see shclip_make_polygon): a zero-length
+  // edge (or an exactly antipodal one, rejected on input) is written and then not counted.
   ShclipPolygonEdges edges;
   edges.count = 0;
-  if (shclip_polygon_is_empty(polygon)) return edges;
-  for (int i = 0; i < polygon.size; ++i) {
+  int count = shclip_polygon_is_empty(polygon) ? 0 : polygon.size;
+  for (int i = 0; i < count; ++i) {
     vec3 a = shclip_normalize(polygon.vertices[i]);
-    vec3 b = shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, polygon.size)]);
+    vec3 b = shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, count)]);
     vec3 c = cross(a, b);
     float sin_arc = shclip_length(c);
-    if (!(sin_arc > 0.0)) continue;  // zero-length edge (or exactly antipodal, rejected on input)
-    int e = edges.count++;
-    edges.start[e] = a;
-    edges.normal[e] = c / sin_arc;
-    edges.tangent[e] = cross(edges.normal[e], a);
-    edges.cos_arc[e] = shclip_dot(a, b);
-    edges.sin_arc[e] = sin_arc;
-    edges.arc[e] = shclip_atan2(sin_arc, edges.cos_arc[e]);
+    bool keep = sin_arc > 0.0;
+    int e = edges.count;
+    vec3 normal = c / (keep ? sin_arc : 1.0);
+    float cos_arc = shclip_dot(a, b);
     // 1 - cos x = |a - b|^2 / 2, free of the cancellation of 1 - (a . b) for short edges.
     vec3 difference = a - b;
+    edges.start[e] = a;
+    edges.normal[e] = normal;
+    edges.tangent[e] = cross(normal, a);
+    edges.cos_arc[e] = cos_arc;
+    edges.sin_arc[e] = sin_arc;
+    edges.arc[e] = shclip_atan2(sin_arc, cos_arc);
     edges.one_minus_cos_arc[e] = shclip_dot(difference, difference) / 2.0;
+    edges.count += keep ? 1 : 0;
   }
   return edges;
 }

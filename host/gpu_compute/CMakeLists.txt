@@ -34,42 +34,63 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/integrate_queries.resolved.comp
           -DOUTPUT=${generated}/integrate_queries_gl_source.cpp -DNAME=kIntegrateQueriesGlslSource
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  DEPENDS ${shader} ${glsl_files} shclip-resolve-glsl-includes ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${shader} ${glsl_dir}/examples/integrate_query.glsl ${glsl_files} shclip-resolve-glsl-includes
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
   COMMENT "Resolving the includes of integrate_queries.comp for OpenGL"
   VERBATIM)
 
-# Vulkan: SPIR-V per integrator and order tier, as C arrays (glslangValidator --vn). A shader's
-# compile time in the driver grows steeply with SHCLIP_MAX_ORDER (llvmpipe/lavapipe: seconds at 8,
-# many minutes at 24), so the backends compile the smallest tier that covers a batch, lazily.
-set(SHCLIP_GPU_ORDER_TIERS 4 8 12 16 20 24)
+# The same queries in a fragment shader (OpenGL only; the fragment-stage parity check).
+set(fragment_shader ${glsl_dir}/examples/integrate_queries.frag)
+add_custom_command(
+  OUTPUT ${generated}/integrate_queries_frag_gl_source.cpp
+  COMMAND $<TARGET_FILE:shclip-resolve-glsl-includes> -I ${glsl_dir} ${fragment_shader}
+          -o ${generated}/integrate_queries.resolved.frag
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/integrate_queries.resolved.frag
+          -DOUTPUT=${generated}/integrate_queries_frag_gl_source.cpp -DNAME=kIntegrateQueriesFragmentGlslSource
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${fragment_shader} ${glsl_dir}/examples/integrate_query.glsl ${glsl_files} shclip-resolve-glsl-includes
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "Resolving the includes of integrate_queries.frag for OpenGL"
+  VERBATIM)
+
+# Vulkan: SPIR-V per integrator and shader tier (SHCLIP_MAX_ORDER x SHCLIP_MAX_POLYGON_VERTICES), as
+# C arrays (glslangValidator --vn). A CPU driver's compile time (llvmpipe/lavapipe) grows with both
+# (measured on 2 cores, OpenGL, after the loop restructuring of glsl/: ~20 s CPU at order 8 with 8
+# vertices, ~33 s with 32, ~75 s at order 16 with 32), so the backends compile the smallest tier
+# that covers a batch, lazily (shader_tier() in shaders.cpp).
+set(SHCLIP_GPU_ORDER_TIERS 8 16 24)
+set(SHCLIP_GPU_VERTEX_TIERS 8 32)
 set(spirv_headers)
 set(spirv_table "")
 set(spirv_includes "")
 foreach(variant legendre zhf)
   foreach(tier IN LISTS SHCLIP_GPU_ORDER_TIERS)
-    set(defines -DSHCLIP_MAX_ORDER=${tier})
-    set(method IntegrationMethod::legendre)
-    if(variant STREQUAL "zhf")
-      list(APPEND defines -DSHCLIP_INTEGRATOR_ZHF)
-      set(method IntegrationMethod::zonal_harmonic_factorization)
-    endif()
-    set(name integrate_queries_${variant}_${tier})
-    set(header ${generated}/${name}_spv.h)
-    add_custom_command(
-      OUTPUT ${header}
-      COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1 ${defines} -I${glsl_dir}
-              --depfile ${generated}/${name}_spv.d --vn k_${name}_spv ${shader} -o ${header}
-      DEPENDS ${shader}
-      DEPFILE ${generated}/${name}_spv.d
-      COMMENT "Compiling integrate_queries.comp to SPIR-V (${variant}, SHCLIP_MAX_ORDER ${tier})"
-      VERBATIM)
-    list(APPEND spirv_headers ${header})
-    string(APPEND spirv_includes "#include \"${name}_spv.h\"\n")
-    string(APPEND spirv_table "  {${method}, ${tier}, k_${name}_spv, sizeof k_${name}_spv / sizeof(uint32_t)},\n")
+    foreach(vertices IN LISTS SHCLIP_GPU_VERTEX_TIERS)
+      set(defines -DSHCLIP_MAX_ORDER=${tier} -DSHCLIP_MAX_POLYGON_VERTICES=${vertices})
+      set(method IntegrationMethod::legendre)
+      if(variant STREQUAL "zhf")
+        list(APPEND defines -DSHCLIP_INTEGRATOR_ZHF)
+        set(method IntegrationMethod::zonal_harmonic_factorization)
+      endif()
+      set(name integrate_queries_${variant}_${tier}_${vertices})
+      set(header ${generated}/${name}_spv.h)
+      add_custom_command(
+        OUTPUT ${header}
+        COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1 ${defines} -I${glsl_dir}
+                --depfile ${generated}/${name}_spv.d --vn k_${name}_spv ${shader} -o ${header}
+        DEPENDS ${shader}
+        DEPFILE ${generated}/${name}_spv.d
+        COMMENT "Compiling integrate_queries.comp to SPIR-V (${variant}, order ${tier}, ${vertices} vertices)"
+        VERBATIM)
+      list(APPEND spirv_headers ${header})
+      string(APPEND spirv_includes "#include \"${name}_spv.h\"\n")
+      string(APPEND spirv_table "  {${method}, ${tier}, ${vertices}, k_${name}_spv, sizeof k_${name}_spv / sizeof(uint32_t)},\n")
+    endforeach()
   endforeach()
 endforeach()
 file(CONFIGURE OUTPUT ${generated}/spirv_includes.inc CONTENT "${spirv_includes}")
 file(CONFIGURE OUTPUT ${generated}/spirv_table.inc CONTENT "${spirv_table}")
+string(REPLACE ";" "," vertex_tier_list "${SHCLIP_GPU_VERTEX_TIERS}")
 string(REPLACE ";" "," tier_list "${SHCLIP_GPU_ORDER_TIERS}")
 
 add_library(shclip_gpu_compute STATIC
@@ -78,6 +99,7 @@ add_library(shclip_gpu_compute STATIC
   vulkan_compute.cpp
   shaders.cpp
   ${generated}/integrate_queries_gl_source.cpp
+  ${generated}/integrate_queries_frag_gl_source.cpp
   ${spirv_headers})
 add_library(shclip::gpu_compute ALIAS shclip_gpu_compute)
 target_include_directories(shclip_gpu_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${generated})
@@ -86,7 +108,7 @@ target_compile_options(shclip_gpu_compute PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
 set_source_files_properties(vulkan_compute.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_compile_definitions(shclip_gpu_compute PUBLIC SHCLIP_GPU_MAX_ORDER=${SHCLIP_GPU_MAX_ORDER}
-                           PRIVATE "SHCLIP_GPU_ORDER_TIERS=${tier_list}")
+                           PRIVATE "SHCLIP_GPU_ORDER_TIERS=${tier_list}" "SHCLIP_GPU_VERTEX_TIERS=${vertex_tier_list}")
 # EGL only: GL entry points come from eglGetProcAddress (never link -lGL: toolchain.md).
 target_link_libraries(shclip_gpu_compute PUBLIC shclip PRIVATE OpenGL::EGL Vulkan::Vulkan ${CMAKE_DL_LIBS})
 set_target_properties(shclip_gpu_compute PROPERTIES POSITION_INDEPENDENT_CODE ON)

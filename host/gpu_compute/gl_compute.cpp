@@ -196,16 +196,32 @@ void GlContext::check_error(const char* what) const {
 
 namespace {
 
+// A full-screen triangle from gl_VertexID alone (no vertex buffer).
+constexpr const char* kFullScreenVertexShader = R"(#version 450
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+enum class ShaderStage { compute, fragment };
+
 class GlComputeBackend final : public ComputeBackend {
  public:
-  static std::unique_ptr<GlComputeBackend> create(IntegrationMethod method, std::string& error) {
+  static std::unique_ptr<GlComputeBackend> create(IntegrationMethod method, ShaderStage stage, std::string& error) {
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<GlComputeBackend> backend(new GlComputeBackend());
     backend->context_ = GlContext::create(error);
     if (!backend->context_) return nullptr;
     const GlFunctions& gl = backend->context_->gl();
     backend->method_ = method;
+    backend->stage_ = stage;
     gl.GenBuffers(3, backend->buffers_);
+    if (stage == ShaderStage::fragment) {
+      gl.GenFramebuffers(1, &backend->framebuffer_);
+      gl.GenRenderbuffers(1, &backend->renderbuffer_);
+      gl.GenVertexArrays(1, &backend->vertex_array_);
+    }
     backend->description_ = backend->context_->description();
     backend->setup_seconds_ = seconds_since(start);
     return backend;
@@ -216,6 +232,9 @@ class GlComputeBackend final : public ComputeBackend {
       const GlFunctions& gl = context_->gl();
       context_->make_current();
       if (buffers_[0]) gl.DeleteBuffers(3, buffers_);
+      if (framebuffer_) gl.DeleteFramebuffers(1, &framebuffer_);
+      if (renderbuffer_) gl.DeleteRenderbuffers(1, &renderbuffer_);
+      if (vertex_array_) gl.DeleteVertexArrays(1, &vertex_array_);
       for (const auto& [tier, program] : programs_) gl.DeleteProgram(program);
     }
   }
@@ -228,7 +247,7 @@ class GlComputeBackend final : public ComputeBackend {
     if (batch.empty()) return;
     context_->make_current();
     const GlFunctions& gl = context_->gl();
-    const GLuint program = program_for(shader_order_tier(batch.max_order()));
+    const GLuint program = program_for(shader_tier(batch.max_order(), batch.max_vertex_count()));
     const std::span<const std::byte> queries = batch.query_buffer();
     const std::span<const float> coefficients = batch.coefficient_buffer();
     const std::span<float> results = batch.result_buffer();
@@ -238,7 +257,11 @@ class GlComputeBackend final : public ComputeBackend {
     gl.UseProgram(program);
     for (GLuint i = 0; i < 3; ++i) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers_[i]);
     const GLuint groups = static_cast<GLuint>((batch.size() + kWorkgroupSize - 1) / kWorkgroupSize);
-    gl.DispatchCompute(groups, 1, 1);
+    if (stage_ == ShaderStage::compute) {
+      gl.DispatchCompute(groups, 1, 1);
+    } else {
+      draw_full_screen(static_cast<GLsizei>(groups));
+    }
     gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffers_[2]);
     gl.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(results.size_bytes()), results.data());
@@ -248,18 +271,42 @@ class GlComputeBackend final : public ComputeBackend {
  private:
   GlComputeBackend() = default;
 
-  // The program for one SHCLIP_MAX_ORDER tier, compiled on first use. Mesa's driver compiles at
+  // The program for one shader tier, compiled on first use. Mesa's driver compiles at
   // link (and keeps a disk cache, so a later process finds it again); a tiny dispatch makes sure
   // a driver that defers the backend compile pays it here, where it is timed.
-  GLuint program_for(int tier) {
+  GLuint program_for(ShaderTier tier) {
     if (const auto found = programs_.find(tier); found != programs_.end()) return found->second;
     const auto start = std::chrono::steady_clock::now();
     std::string error;
-    const GLuint program = context_->build_program({{GL_COMPUTE_SHADER, gl_integrate_queries_source(method_, tier)}}, error);
+    const std::vector<GlShaderStage> stages =
+        stage_ == ShaderStage::compute
+            ? std::vector<GlShaderStage>{{GL_COMPUTE_SHADER, gl_integrate_queries_source(method_, tier)}}
+            : std::vector<GlShaderStage>{{GL_VERTEX_SHADER, kFullScreenVertexShader},
+                                         {GL_FRAGMENT_SHADER, gl_integrate_queries_fragment_source(method_, tier)}};
+    const GLuint program = context_->build_program(stages, error);
     if (!program) throw std::runtime_error(error);
     compile_seconds_ += seconds_since(start);
     programs_.emplace(tier, program);
     return program;
+  }
+
+  // One fragment per query: a kWorkgroupSize-wide target of `rows` rows, one full-screen triangle.
+  void draw_full_screen(GLsizei rows) {
+    const GlFunctions& gl = context_->gl();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    if (rows > framebuffer_rows_) {
+      gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffer_);
+      gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kWorkgroupSize, rows);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffer_);
+      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the OpenGL framebuffer for the fragment-shader queries is incomplete");
+      framebuffer_rows_ = rows;
+    }
+    gl.Viewport(0, 0, kWorkgroupSize, rows);
+    gl.BindVertexArray(vertex_array_);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.BindVertexArray(0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 
   void upload(int index, const void* data, std::size_t bytes, GLenum usage) {
@@ -274,7 +321,10 @@ class GlComputeBackend final : public ComputeBackend {
 
   std::unique_ptr<GlContext> context_;
   IntegrationMethod method_ = IntegrationMethod::legendre;
-  std::map<int, GLuint> programs_;
+  ShaderStage stage_ = ShaderStage::compute;
+  GLuint framebuffer_ = 0, renderbuffer_ = 0, vertex_array_ = 0;
+  GLsizei framebuffer_rows_ = 0;
+  std::map<ShaderTier, GLuint> programs_;
   double compile_seconds_ = 0;
   GLuint buffers_[3] = {0, 0, 0};
   std::size_t capacity_[3] = {0, 0, 0};
@@ -285,7 +335,11 @@ class GlComputeBackend final : public ComputeBackend {
 }  // namespace
 
 std::unique_ptr<ComputeBackend> make_gl_compute_backend(IntegrationMethod method, std::string& error) {
-  return GlComputeBackend::create(method, error);
+  return GlComputeBackend::create(method, ShaderStage::compute, error);
+}
+
+std::unique_ptr<ComputeBackend> make_gl_fragment_backend(IntegrationMethod method, std::string& error) {
+  return GlComputeBackend::create(method, ShaderStage::fragment, error);
 }
 
 }  // namespace shclip::gpu

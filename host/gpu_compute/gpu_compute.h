@@ -79,6 +79,8 @@ class QueryBatch {
 
   std::size_t size() const { return query_count_; }
   int max_order() const { return max_order_; }
+  // The most vertices any query of the batch has (3 when empty).
+  int max_vertex_count() const { return max_vertex_count_; }
   bool empty() const { return query_count_ == 0; }
 
   // Binding 0: 16-byte header (query_count, 3 pads) and the packed queries.
@@ -106,6 +108,7 @@ class QueryBatch {
   std::vector<float> results_;
   std::size_t query_count_ = 0;
   int max_order_ = 1;
+  int max_vertex_count_ = 3;
 };
 
 class ComputeBackend {
@@ -125,17 +128,29 @@ class ComputeBackend {
 // fails to compile).
 std::unique_ptr<ComputeBackend> make_gl_compute_backend(IntegrationMethod method, std::string& error);
 std::unique_ptr<ComputeBackend> make_vulkan_compute_backend(IntegrationMethod method, std::string& error);
+// The same queries answered by a FRAGMENT shader (glsl/examples/integrate_queries.frag: one
+// fragment per query in a 64-pixel-wide target, one full-screen draw per batch) on OpenGL: the
+// library as a renderer's lighting pass calls it. For the fragment-stage parity test.
+std::unique_ptr<ComputeBackend> make_gl_fragment_backend(IntegrationMethod method, std::string& error);
 
+// A compiled variant of integrate_queries.comp: its SHCLIP_MAX_ORDER and SHCLIP_MAX_POLYGON_VERTICES.
+// Compile time in a CPU driver (llvmpipe, lavapipe) grows with both, so the backends compile the
+// smallest variant that covers a batch (its largest order and vertex count) on first use, and keep
+// it: order tiers 8, 16, 24; vertex tiers 8 and 32 (QUERY_MAX_VERTICES).
+struct ShaderTier {
+  int max_order = 8;
+  int max_vertices = 8;
+  auto operator<=>(const ShaderTier&) const = default;
+};
+ShaderTier shader_tier(int order, int vertex_count);
 // The OpenGL GLSL source of integrate_queries.comp, includes resolved, with the defines for the
-// method and max order inserted after #version.
-std::string gl_integrate_queries_source(IntegrationMethod method, int max_order = kShaderMaxOrder);
+// method and the tier inserted after #version.
+std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier = {kShaderMaxOrder, 32});
+// The same for integrate_queries.frag.
+std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier);
 // The same with `defines` (full "#define ..." lines) inserted after the #version line of `source`.
 std::string insert_after_version(const std::string& source, const std::string& defines);
-// The SPIR-V words of integrate_queries.comp for Vulkan, for a max order that is a tier.
-std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, int max_order);
-// The smallest SHCLIP_MAX_ORDER tier (4, 8, 12, 16, 20, 24) the backends compile that covers
-// `order`. Compile time in the driver grows steeply with the max order, so backends compile the
-// tier a batch needs (its largest order) on first use and keep it.
-int shader_order_tier(int order);
+// The SPIR-V words of integrate_queries.comp for Vulkan, for a tier shader_tier() returns.
+std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier);
 
 }  // namespace shclip::gpu

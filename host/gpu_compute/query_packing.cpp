@@ -129,6 +129,7 @@ void QueryBatch::clear() {
   results_.clear();
   query_count_ = 0;
   max_order_ = 1;
+  max_vertex_count_ = 3;
 }
 
 int QueryBatch::add(const QueryInput& query, std::string& error) {
@@ -156,6 +157,7 @@ int QueryBatch::add_packed(const PackedQuery& query, std::span<const float> coef
 int QueryBatch::add_packed_validated(PackedQuery& packed) {
   packed.result_offset = static_cast<std::int32_t>(results_.size());
   if (packed.order > max_order_) max_order_ = packed.order < kShaderMaxOrder ? packed.order : kShaderMaxOrder;
+  if (packed.vertex_count > max_vertex_count_) max_vertex_count_ = packed.vertex_count;
   results_.resize(results_.size() + result_count(packed.order), 0.0f);
   const std::size_t at = queries_.size();
   queries_.resize(at + sizeof(PackedQuery));

@@ -1,12 +1,14 @@
 #include <stdint.h>
 
 #include <cstdint>
+#include <iterator>
 #include <stdexcept>
 
 #include "gpu_compute.h"
 
 namespace shclip::gpu {
 extern const char kIntegrateQueriesGlslSource[];
+extern const char kIntegrateQueriesFragmentGlslSource[];
 }
 
 namespace {
@@ -15,6 +17,7 @@ namespace {
 struct SpirvModule {
   shclip::IntegrationMethod method;
   int max_order;
+  int max_vertices;
   const std::uint32_t* words;
   std::size_t size;
 };
@@ -22,15 +25,25 @@ using shclip::IntegrationMethod;
 const SpirvModule kSpirvModules[] = {
 #include "spirv_table.inc"
 };
-constexpr int kTiers[] = {SHCLIP_GPU_ORDER_TIERS};
+constexpr int kOrderTiers[] = {SHCLIP_GPU_ORDER_TIERS};
+constexpr int kVertexTiers[] = {SHCLIP_GPU_VERTEX_TIERS};
 }  // namespace
 
 namespace shclip::gpu {
 
-int shader_order_tier(int order) {
-  for (int tier : kTiers)
-    if (order <= tier) return tier;
-  return kShaderMaxOrder;
+ShaderTier shader_tier(int order, int vertex_count) {
+  ShaderTier tier{kShaderMaxOrder, kVertexTiers[std::size(kVertexTiers) - 1]};
+  for (int candidate : kOrderTiers)
+    if (order <= candidate) {
+      tier.max_order = candidate;
+      break;
+    }
+  for (int candidate : kVertexTiers)
+    if (vertex_count <= candidate) {
+      tier.max_vertices = candidate;
+      break;
+    }
+  return tier;
 }
 
 std::string insert_after_version(const std::string& source, const std::string& defines) {
@@ -45,16 +58,29 @@ std::string insert_after_version(const std::string& source, const std::string& d
   return source.substr(0, at) + defines + "#line " + std::to_string(line) + " 0\n" + source.substr(at);
 }
 
-std::string gl_integrate_queries_source(IntegrationMethod method, int max_order) {
-  std::string defines = "#define SHCLIP_MAX_ORDER " + std::to_string(max_order) + "\n";
+namespace {
+std::string tier_defines(IntegrationMethod method, ShaderTier tier) {
+  std::string defines = "#define SHCLIP_MAX_ORDER " + std::to_string(tier.max_order) + "\n" +
+                        "#define SHCLIP_MAX_POLYGON_VERTICES " + std::to_string(tier.max_vertices) + "\n";
   if (method == IntegrationMethod::zonal_harmonic_factorization) defines += "#define SHCLIP_INTEGRATOR_ZHF\n";
-  return insert_after_version(kIntegrateQueriesGlslSource, defines);
+  return defines;
+}
+}  // namespace
+
+std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier) {
+  return insert_after_version(kIntegrateQueriesGlslSource, tier_defines(method, tier));
 }
 
-std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, int max_order) {
+std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier) {
+  return insert_after_version(kIntegrateQueriesFragmentGlslSource, tier_defines(method, tier));
+}
+
+std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier) {
   for (const SpirvModule& module : kSpirvModules)
-    if (module.method == method && module.max_order == max_order) return {module.words, module.size};
-  throw std::invalid_argument("no built-in SPIR-V for SHCLIP_MAX_ORDER " + std::to_string(max_order));
+    if (module.method == method && module.max_order == tier.max_order && module.max_vertices == tier.max_vertices)
+      return {module.words, module.size};
+  throw std::invalid_argument("no built-in SPIR-V for SHCLIP_MAX_ORDER " + std::to_string(tier.max_order) +
+                              " and SHCLIP_MAX_POLYGON_VERTICES " + std::to_string(tier.max_vertices));
 }
 
 }  // namespace shclip::gpu

@@ -82,7 +82,7 @@ class VulkanComputeBackend final : public ComputeBackend {
 
   void run(QueryBatch& batch) override {
     if (batch.empty()) return;
-    const VkPipeline pipeline = pipeline_for(shader_order_tier(batch.max_order()));
+    const VkPipeline pipeline = pipeline_for(shader_tier(batch.max_order(), batch.max_vertex_count()));
     const std::span<const std::byte> queries = batch.query_buffer();
     const std::span<const float> coefficients = batch.coefficient_buffer();
     const std::span<float> results = batch.result_buffer();
@@ -228,8 +228,8 @@ class VulkanComputeBackend final : public ComputeBackend {
     check(vkCreateFence(device_, &fence_info, nullptr, &fence_), "vkCreateFence");
   }
 
-  // The pipeline for one SHCLIP_MAX_ORDER tier, created (the driver compiles) on first use.
-  VkPipeline pipeline_for(int tier) {
+  // The pipeline for one shader tier, created (the driver compiles) on first use.
+  VkPipeline pipeline_for(ShaderTier tier) {
     if (const auto found = pipelines_.find(tier); found != pipelines_.end()) return found->second;
     const auto start = std::chrono::steady_clock::now();
     const std::span<const std::uint32_t> spirv = vulkan_integrate_queries_spirv(method_, tier);
@@ -322,7 +322,7 @@ class VulkanComputeBackend final : public ComputeBackend {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   IntegrationMethod method_ = IntegrationMethod::legendre;
-  std::map<int, VkPipeline> pipelines_;
+  std::map<ShaderTier, VkPipeline> pipelines_;
   double compile_seconds_ = 0;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;

@@ -669,11 +669,24 @@ TEST(CliCommandLine, BackendOption) {
   EXPECT_EQ(cpu.exit_code, 0);
   EXPECT_EQ(cpu.lines.size(), 1u);
   for (const char* gpu : {"gl", "vulkan"}) {
+#if defined(SHCLIP_CLI_HAS_GPU_BACKENDS)
+    // Built in: an explicit double is refused; without --precision the backend runs in float (or,
+    // with no driver, says it cannot start: exit 2 either way, never a silent double run).
+    const RunResult in_double = run_cli({"integrate", "--backend", gpu, "--precision", "double"}, line);
+    EXPECT_EQ(in_double.exit_code, 2);
+    EXPECT_NE(in_double.err.find("computes in float only"), std::string::npos) << in_double.err;
+    EXPECT_TRUE(in_double.out.empty());
+    const RunResult by_default = run_cli({"integrate", "--backend", gpu}, line);
+    EXPECT_EQ(by_default.err.find("computes in float only"), std::string::npos) << by_default.err;
+    if (by_default.exit_code == 0) EXPECT_EQ(by_default.lines.size(), 1u);
+    else EXPECT_EQ(by_default.exit_code, 2);
+#else
     const RunResult run = run_cli({"integrate", "--backend", gpu}, line);
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.err.find(std::string("backend '") + gpu + "' is not built into this shclip"), std::string::npos)
         << run.err;
     EXPECT_TRUE(run.out.empty());
+#endif
   }
 }
 

@@ -34,6 +34,14 @@ struct vec3 {
 };
 inline vec3 operator*(float s, const vec3& v) { return v * s; }
 
+// vec4 as a plain carrier of four floats (texels); no arithmetic is needed.
+struct vec4 {
+  float x = 0, y = 0, z = 0, w = 0;
+  vec4() = default;
+  explicit vec4(float s) : x(s), y(s), z(s), w(s) {}
+  vec4(float x_, float y_, float z_, float w_) : x(x_), y(y_), z(z_), w(w_) {}
+};
+
 inline float dot(const vec3& a, const vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline vec3 cross(const vec3& a, const vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};

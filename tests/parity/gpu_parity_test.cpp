@@ -97,15 +97,16 @@ struct Outcome {
   std::vector<float> coefficient_integral, lobe_integral, solid_angle;
 };
 
-// Runs the cases, grouped by order tier (one dispatch per 4096 queries of a tier).
+// Runs the cases, grouped by shader tier (one dispatch per 4096 queries of a tier).
 Outcome run_cases(shclip::gpu::ComputeBackend& backend, const std::vector<Case>& cases) {
   Outcome out;
   out.basis.resize(cases.size());
   out.coefficient_integral.resize(cases.size());
   out.lobe_integral.resize(cases.size());
   out.solid_angle.resize(cases.size());
-  std::map<int, std::vector<std::size_t>> by_tier;
-  for (std::size_t i = 0; i < cases.size(); ++i) by_tier[shclip::gpu::shader_order_tier(cases[i].order)].push_back(i);
+  std::map<shclip::gpu::ShaderTier, std::vector<std::size_t>> by_tier;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    by_tier[shclip::gpu::shader_tier(cases[i].order, static_cast<int>(cases[i].polygon.size()))].push_back(i);
   shclip::gpu::QueryBatch batch("test");
   for (const auto& [tier, indices] : by_tier) {
     for (std::size_t start = 0; start < indices.size(); start += 4096) {

@@ -65,7 +65,8 @@ is a terminal, otherwise after each batch of up to 64 lines and whenever input r
 
 Options (also as --option=value):
   --order N                 Order for queries without "order": bands l < N, 1..40.
-  --precision float|double  Compute in float or double (default: double). In float, the
+  --precision float|double  Compute in float or double (default: double on the cpu backend,
+                            float on gl and vulkan). In float, the
                             inputs are rounded to float (directions after an exact rescaling
                             by a power of two, so any magnitude works).
   --method legendre|zhf     How the zonal integrals are computed (default: legendre):
@@ -78,14 +79,15 @@ Options (also as --option=value):
                                       EGL: a real driver, or Mesa's llvmpipe);
                               vulkan  the same shader as SPIR-V on Vulkan 1.1 (the first real
                                       GPU, else lavapipe).
-                            The GPU backends compute in float only: they need --precision float
-                            (double is refused, exit 2). They answer orders up to 24 (the
-                            GLSL tables' limit; a higher order gets an error line), run 4096
-                            queries per dispatch and validate input on the host exactly like
-                            the cpu backend, so error lines are the same. Shaders are compiled
-                            on first use per order tier (4, 8, 12, 16, 20, 24); software drivers
-                            take seconds to minutes for a tier the first time (Mesa keeps a disk
-                            cache). A backend that cannot start says why on stderr (exit 2).
+                            The GPU backends compute in float only (--precision double is
+                            refused, exit 2). They answer orders up to 24 (the GLSL tables'
+                            limit; a higher order gets an error line) and polygons of up to 32
+                            vertices, run 4096 queries per dispatch and validate input on the
+                            host exactly like the cpu backend, so error lines are the same.
+                            Shaders are compiled on first use per tier (orders 8, 16, 24 x 8 or
+                            32 vertices); software drivers (llvmpipe, lavapipe) take tens of
+                            seconds per tier the first time (Mesa keeps a disk cache). A
+                            backend that cannot start says why on stderr (exit 2).
   -h, --help                Show this help and exit.
 
 Query, one JSON object per line:

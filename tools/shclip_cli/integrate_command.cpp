@@ -128,6 +128,7 @@ class IntegrateLoop {
 
 ArgumentsOutcome parse_integrate_arguments(std::span<const std::string_view> arguments,
                                            IntegrateOptions& options, std::string& error) {
+  bool precision_given = false;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     std::string_view argument = arguments[i];
     if (argument == "-h" || argument == "--help") return ArgumentsOutcome::help;
@@ -170,6 +171,7 @@ ArgumentsOutcome parse_integrate_arguments(std::span<const std::string_view> arg
         return ArgumentsOutcome::usage_error;
       }
       options.backend.precision = *precision;
+      precision_given = true;
     } else if (name == "--method") {
       const std::optional<IntegrationMethod> method = parse_integration_method(value);
       if (!method) {
@@ -186,6 +188,8 @@ ArgumentsOutcome parse_integrate_arguments(std::span<const std::string_view> arg
       options.backend.kind = *kind;
     }
   }
+  // The GPU backends compute in float: that is their default (an explicit double is refused).
+  if (!precision_given && options.backend.kind != BackendKind::cpu) options.backend.precision = Precision::single;
   return ArgumentsOutcome::run;
 }
 
