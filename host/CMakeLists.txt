@@ -32,3 +32,4 @@ endfunction()
 add_subdirectory(scene)
 add_subdirectory(image)
 add_subdirectory(raycast)
+add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU

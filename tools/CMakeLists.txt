@@ -7,6 +7,7 @@ add_subdirectory(accuracy_table)
 add_subdirectory(generate_glsl_tables)
 add_subdirectory(fit_ltc)
 add_subdirectory(make_scenes)
+add_subdirectory(gpu_compile_probe)
 
 if(SHCLIP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -222,6 +222,43 @@ TEST(GpuParity, OpenGlAndVulkanAgree) {
   EXPECT_LE(worst, 1e-5);
 }
 
+// The same queries answered in a fragment shader (one fragment per query, the way the renderer's
+// lighting pass calls the library): against the double reference like the compute shader, and
+// bit for bit against the OpenGL compute results where those are available.
+TEST(GpuParity, OpenGlFragmentShaderMatchesReferenceAndCompute) {
+  std::string start_error;
+  auto backend = shclip::gpu::make_gl_fragment_backend(IntegrationMethod::legendre, start_error);
+  if (!backend) {
+    if (std::getenv("SHCLIP_REQUIRE_GPU_BACKENDS")) FAIL() << "gl fragment backend cannot start: " << start_error;
+    GTEST_SKIP() << "gl fragment backend cannot start: " << start_error;
+  }
+  const std::vector<Case>& cases = legendre_cases();
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome fragment = run_cases(*backend, cases);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<double> worst(kMaxTestOrder + 1, 0.0);
+  double worst_vs_compute = 0;
+  std::size_t identical = 0;
+  const bool have_compute = outcomes().count("gl") > 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const double e = basis_error(fragment.basis[i], cases[i].basis, cases[i].solid_angle);
+    worst[cases[i].order] = std::max(worst[cases[i].order], e);
+    EXPECT_LE(e, 1e-5) << "fragment query " << i << " order " << cases[i].order;
+    if (have_compute) {
+      const std::vector<float>& compute = outcomes()["gl"].basis[i];
+      const std::vector<double> as_double(compute.begin(), compute.end());
+      worst_vs_compute = std::max(worst_vs_compute, basis_error(fragment.basis[i], as_double, cases[i].solid_angle));
+      identical += fragment.basis[i] == compute;
+    }
+  }
+  std::printf("gl fragment: shader compiles %.2f s, %d queries in %.2f s in all; Legendre float error per order:\n",
+              backend->compile_seconds(), kQueryCount, total);
+  for (int n = 1; n <= kMaxTestOrder; ++n) std::printf("  order %2d: %.2e\n", n, worst[n]);
+  if (have_compute)
+    std::printf("  vs the compute shader: worst basis difference / |solid angle| %.2e; %zu of %zu bit-identical\n",
+                worst_vs_compute, identical, cases.size());
+}
+
 // The ZHF route's float error per order, GPU against the C++ float ZHF (both against double).
 TEST(GpuParity, ZhfRouteNoWorseThanCppFloat) {
   constexpr int kZhfMaxOrder = 8;

@@ -1,0 +1,72 @@
+// The exact (reference) radiance that one polygon light sends off one surface point towards the
+// viewer, without shadows:
+//
+//   L_out = integral over the light's solid angle, above the horizon, of
+//           L_light * f(v, l) * cos(theta_l) dl
+//
+// with f the shared BRDF (shclip/ggx_brdf.h: Lambert + GGX, height-correlated Smith, Schlick) of
+// the point's material. The light's vertices minus the shading point form a spherical polygon
+// (vertices counter-clockwise seen from the point = the light's front faces it = positive, the
+// library's convention), which is clipped to the hemisphere of the normal
+// (clip_polygon_to_hemisphere) and integrated over its REGION by the ground truth's adaptive
+// quadrature in long double (shclip/ground_truth.h). The integrand is smooth on the clipped
+// region (it is continuous and vanishes at the horizon, where clipping cuts it off). For narrow
+// GGX lobes the region is first cut into shells about the mirror direction of the view, each
+// integrated on its own (polygon_light_integral.cpp, README.md), so that the quadrature resolves
+// the peak and its error estimate means something.
+//
+// Sidedness (the semantics of apply_light_sidedness / shclip_apply_light_sidedness): a point on
+// the front side of the light's plane sees the polygon counter-clockwise (positive); on the back
+// side a one-sided light gives exactly 0 (no quadrature is run) and a two-sided light gives the
+// integral over the polygon with its vertex order reversed (the orientation facing the point).
+// The side is read from the plane, dot(front_normal, point - centroid), which for a planar
+// polygon has the sign of its solid angle; a point in the plane gives 0 (zero solid angle).
+// A view direction at or below the horizon of the normal (possible with interpolated normals)
+// gives 0, as the shared BRDF is 0 there.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "material.h"
+#include "polygon_light.h"
+#include "shclip/ggx_brdf.h"
+#include "shclip/ground_truth.h"
+
+namespace shclip::host {
+
+// The quadrature settings of the `reference` renderer (README.md gives the accuracy they reach):
+// a relative tolerance of 1e-8 of (max |integrand| x solid angle) per subdivision triangle, and
+// the ground truth's default depth limit. Checked on every surface pixel of the three asset scenes
+// at 160 x 90 against a finer quadrature, tolerance 1e-7 left errors of up to 1.8e-6 of a
+// pixel's value and 1e-8 up to 7.7e-7, for 4 to 17% more integrand evaluations.
+inline constexpr long double kReferenceRelativeTolerance = 1e-8L;
+inline constexpr int kReferenceMaximumDepth = 12;
+inline ground_truth::QuadratureOptions reference_quadrature_options() {
+  return {kReferenceRelativeTolerance, kReferenceMaximumDepth};
+}
+
+// A surface point as the G-buffer describes it. Directions need not be unit length.
+struct ShadingPoint {
+  glm::dvec3 position{0.0};
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+  glm::dvec3 view_direction{0.0, 0.0, 1.0};  // from the point towards the viewer
+  GgxMaterial<long double> material;
+};
+
+struct LightIntegral {
+  glm::dvec3 radiance{0.0};     // outgoing radiance, W / (m^2 sr), per linear RGB channel
+  double error_estimate = 0.0;  // the quadrature's estimate of |error|, largest over the channels
+  long long integrand_evaluations = 0;
+};
+
+// The shared BRDF's parameters of a host material (ggx_material_from_metallic_roughness, in long
+// double, from the glTF factors). Throws InvalidInput naming the material for roughness 0 (a
+// mirror has no GGX lobe, so it has no reference) or factors outside [0, 1].
+GgxMaterial<long double> reference_brdf_material(const Material& material);
+
+// L_out of the point under the light (see above). Throws InvalidInput for a zero or non-finite
+// normal or view direction.
+LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPoint& point,
+                                      const ground_truth::QuadratureOptions& options = reference_quadrature_options());
+
+}  // namespace shclip::host

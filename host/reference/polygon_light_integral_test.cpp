@@ -1,0 +1,180 @@
+// Tests of the reference's per-point light integral: the Lambert part against Lambert's closed form
+// (whole and horizon-clipped lights), glossy points against a finer quadrature, sidedness, lights
+// below the horizon, a view below the horizon, and bad input.
+#include "polygon_light_integral.h"
+#include "reference_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "reference_test_support.h"
+#include "shclip/errors.h"
+
+namespace shclip::host {
+namespace {
+
+using glm::dvec3;
+
+const dvec3 kRadiance(10.0, 9.5, 9.0);
+
+// A 1 m x 0.6 m quad light in the plane z = height, facing down (counter-clockwise seen from below).
+PolygonLight ceiling_quad(double height, double x_offset = 0.0, bool two_sided = false) {
+  return make_polygon_light("quad",
+                            {{x_offset - 0.5, -0.3, height}, {x_offset - 0.5, 0.3, height},
+                             {x_offset + 0.5, 0.3, height}, {x_offset + 0.5, -0.3, height}},
+                            kRadiance, two_sided);
+}
+
+PolygonLight reversed_light(const PolygonLight& light, bool two_sided) {
+  std::vector<dvec3> vertices = light.vertices;
+  std::reverse(vertices.begin(), vertices.end());
+  return make_polygon_light(light.name + " reversed", vertices, light.radiance, two_sided);
+}
+
+ShadingPoint point_at(const dvec3& position, const dvec3& normal, const dvec3& view, const Material& material) {
+  return {position, normal, view, reference_brdf_material(material)};
+}
+
+// Checks that the difference between the integrals with a grey and a black base colour (only the
+// Lambert term differs) is base_colour / pi * L * (Lambert's projected solid angle of `polygon`),
+// within the two error estimates (and the rounding of the double results).
+void expect_lambert_part(const PolygonLight& light, const dvec3& position, const dvec3& normal, const dvec3& view,
+                         const std::vector<dvec3>& visible_polygon) {
+  const float albedo = 0.8f;
+  const LightIntegral grey = integrate_polygon_light(light, point_at(position, normal, view, testing::grey_dielectric(albedo, 0.6f)));
+  const LightIntegral black = integrate_polygon_light(light, point_at(position, normal, view, testing::grey_dielectric(0.0f, 0.6f)));
+  const double form_factor = testing::projected_solid_angle(visible_polygon, position, normal);
+  ASSERT_GT(form_factor, 0.0);
+  for (int c = 0; c < 3; ++c) {
+    const double expected = albedo / std::numbers::pi * light.radiance[c] * form_factor;
+    const double tolerance = grey.error_estimate + black.error_estimate + 1e-14 * grey.radiance[c];
+    EXPECT_NEAR(grey.radiance[c] - black.radiance[c], expected, tolerance) << "channel " << c;
+  }
+  // The estimates are small: the stated accuracy of the reference (README.md).
+  EXPECT_LE(grey.error_estimate, testing::kLargestRelativeErrorEstimate * grey.radiance.r);
+}
+
+TEST(PolygonLightIntegral, LambertPartMatchesLambertsFormulaForLightsAboveTheHorizon) {
+  const dvec3 up(0, 0, 1);
+  expect_lambert_part(ceiling_quad(2.0), dvec3(0.0), up, dvec3(0.3, 0.1, 1.0), ceiling_quad(2.0).vertices);
+  expect_lambert_part(ceiling_quad(1.0, 1.5), dvec3(0.0), up, dvec3(-0.6, 0.2, 0.5), ceiling_quad(1.0, 1.5).vertices);
+  // A tilted normal, the light still wholly above the tangent plane.
+  const dvec3 tilted = glm::normalize(dvec3(0.3, -0.2, 1.0));
+  expect_lambert_part(ceiling_quad(0.7, 0.4), dvec3(0.1, 0.0, 0.0), tilted, dvec3(0.0, 0.4, 1.0),
+                      ceiling_quad(0.7, 0.4).vertices);
+}
+
+TEST(PolygonLightIntegral, LambertPartMatchesLambertsFormulaForALightCutByTheHorizon) {
+  // A wall light in the plane x = 1 facing -x (towards the point), reaching from z = -0.5 to 0.7:
+  // the part below the point's tangent plane z = 0 is cut off.
+  const PolygonLight wall = make_polygon_light(
+      "wall", {{1.0, -0.4, -0.5}, {1.0, -0.4, 0.7}, {1.0, 0.4, 0.7}, {1.0, 0.4, -0.5}}, kRadiance, false);
+  const dvec3 position(0.0), normal(0, 0, 1);
+  ASSERT_GT(glm::dot(wall.front_normal, position - wall.centroid), 0.0);
+  expect_lambert_part(wall, position, normal, dvec3(-0.5, 0.1, 0.8), testing::clip_planar_polygon(wall.vertices, position, normal));
+  // And with a tilted normal, the cut then runs diagonally across the light.
+  const dvec3 tilted = glm::normalize(dvec3(-0.2, 0.3, 1.0));
+  expect_lambert_part(wall, position, tilted, dvec3(-0.5, 0.1, 0.8), testing::clip_planar_polygon(wall.vertices, position, tilted));
+}
+
+// Glossy and rough points of both kinds against the same integral with a 1000 times tighter
+// tolerance and a deeper subdivision limit: the difference stays within the stated accuracy, and
+// the error estimates within the stated bound.
+TEST(PolygonLightIntegral, AgreesWithAFinerQuadratureOnGlossyPoints) {
+  const ground_truth::QuadratureOptions finer = finer_quadrature_options();
+  const std::vector<Material> materials = {
+      make_metallic_roughness_material("silver", glm::vec3(0.95f, 0.93f, 0.88f), 1.0f, 0.1f, false),
+      make_metallic_roughness_material("gold", glm::vec3(1.0f, 0.766f, 0.336f), 1.0f, 0.3f, false),
+      make_metallic_roughness_material("plastic", glm::vec3(0.15f, 0.25f, 0.8f), 0.0f, 0.5f, false)};
+  const PolygonLight light = ceiling_quad(2.0, 0.3);
+  // Views that put the mirror direction inside the light, on its edge and outside it.
+  const std::vector<dvec3> views = {{-0.3, 0.0, 2.0}, {-0.5, 0.3, 2.0}, {0.8, 0.0, 1.0}, {0.0, -1.0, 0.2}};
+  for (const Material& material : materials) {
+    for (const dvec3& view : views) {
+      const ShadingPoint point = point_at(dvec3(0.0), dvec3(0, 0, 1), view, material);
+      const LightIntegral reference = integrate_polygon_light(light, point);
+      const LightIntegral fine = integrate_polygon_light(light, point, finer);
+      ASSERT_GT(reference.radiance.r, 0.0);
+      const double largest = std::max({fine.radiance.r, fine.radiance.g, fine.radiance.b});
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(reference.radiance[c], fine.radiance[c], testing::kStatedRelativeAccuracy * largest)
+            << material.name << ", view " << view.x << " " << view.y << " " << view.z << ", channel " << c;
+      }
+      EXPECT_LE(reference.error_estimate, testing::kLargestRelativeErrorEstimate * largest) << material.name;
+      EXPECT_LE(fine.error_estimate, 1e-3 * testing::kStatedRelativeAccuracy * largest) << material.name;
+    }
+  }
+}
+
+TEST(PolygonLightIntegral, OneSidedLightsGiveZeroFromBehindAndTwoSidedOnesTheFacingOrientation) {
+  const Material material = testing::grey_dielectric(0.5f, 0.4f);
+  // The point above a floor light facing down: it sees the light's back.
+  const PolygonLight one_sided = ceiling_quad(-1.0);
+  const ShadingPoint above = point_at(dvec3(0.2, 0.0, 0.0), dvec3(0, 0, -1), dvec3(0.3, 0.0, -1.0), material);
+  const LightIntegral back = integrate_polygon_light(one_sided, above);
+  EXPECT_EQ(back.radiance, dvec3(0.0));
+  EXPECT_EQ(back.integrand_evaluations, 0);
+  // The same light two-sided: exactly what a one-sided light with the reversed vertex order (whose
+  // front faces the point) gives.
+  const LightIntegral two_sided = integrate_polygon_light(ceiling_quad(-1.0, 0.0, true), above);
+  const LightIntegral facing = integrate_polygon_light(reversed_light(one_sided, false), above);
+  EXPECT_GT(two_sided.radiance.r, 0.0);
+  EXPECT_EQ(two_sided.radiance, facing.radiance);
+  // From the front, one- and two-sided lights agree exactly.
+  const ShadingPoint below = point_at(dvec3(0.2, 0.0, -2.0), dvec3(0, 0, 1), dvec3(0.3, 0.0, 1.0), material);
+  EXPECT_EQ(integrate_polygon_light(one_sided, below).radiance,
+            integrate_polygon_light(ceiling_quad(-1.0, 0.0, true), below).radiance);
+  // Mirror symmetry: the back of the two-sided light seen from `above` is the mirror image of its
+  // front seen from `below` (the configuration reflected in the plane z = -1).
+  const LightIntegral front = integrate_polygon_light(one_sided, below);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(two_sided.radiance[c], front.radiance[c], two_sided.error_estimate + front.error_estimate);
+}
+
+TEST(PolygonLightIntegral, LightsBelowTheHorizonOrEdgeOnGiveZero) {
+  const Material material = testing::grey_dielectric(0.5f, 0.4f);
+  // A light under the surface, facing up towards the point: wholly below its horizon.
+  const LightIntegral below = integrate_polygon_light(
+      reversed_light(ceiling_quad(-1.0), false), point_at(dvec3(0.0), dvec3(0, 0, 1), dvec3(0, 0.2, 1), material));
+  EXPECT_EQ(below.radiance, dvec3(0.0));
+  EXPECT_EQ(below.integrand_evaluations, 0);
+  // A light whose plane holds the point (seen edge-on, zero solid angle).
+  const LightIntegral edge_on =
+      integrate_polygon_light(ceiling_quad(0.0, 3.0, true), point_at(dvec3(0.0), dvec3(0, 1, 0), dvec3(0, 1, 1), material));
+  EXPECT_EQ(edge_on.radiance, dvec3(0.0));
+}
+
+TEST(PolygonLightIntegral, AViewBelowTheHorizonGivesZero) {
+  // With interpolated normals the view can fall below the shading normal's horizon: the shared
+  // BRDF is 0 there.
+  const LightIntegral result = integrate_polygon_light(
+      ceiling_quad(2.0), point_at(dvec3(0.0), dvec3(0, 0, 1), dvec3(1.0, 0.0, -0.01), testing::grey_dielectric(0.5f, 0.4f)));
+  EXPECT_EQ(result.radiance, dvec3(0.0));
+  EXPECT_EQ(result.integrand_evaluations, 0);
+}
+
+TEST(PolygonLightIntegral, RejectsBadNormalsViewsAndMirrorMaterials) {
+  const ShadingPoint good = point_at(dvec3(0.0), dvec3(0, 0, 1), dvec3(0, 0, 1), testing::grey_dielectric(0.5f, 0.4f));
+  ShadingPoint bad = good;
+  bad.normal = dvec3(0.0);
+  EXPECT_THROW(integrate_polygon_light(ceiling_quad(2.0), bad), InvalidInput);
+  bad = good;
+  bad.view_direction = dvec3(NAN, 0, 1);
+  EXPECT_THROW(integrate_polygon_light(ceiling_quad(2.0), bad), InvalidInput);
+  try {
+    reference_brdf_material(make_metallic_roughness_material("mirror", glm::vec3(1.0f), 1.0f, 0.0f, false));
+    FAIL() << "a roughness-0 material was accepted";
+  } catch (const InvalidInput& error) {
+    EXPECT_NE(std::string(error.what()).find("material 'mirror'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("roughness"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace shclip::host
