@@ -32,4 +32,5 @@ endfunction()
 add_subdirectory(scene)
 add_subdirectory(image)
 add_subdirectory(raycast)
+add_subdirectory(brdf_sh)
 add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU

@@ -6,6 +6,7 @@ add_subdirectory(sample_table)
 add_subdirectory(accuracy_table)
 add_subdirectory(generate_glsl_tables)
 add_subdirectory(fit_ltc)
+add_subdirectory(generate_brdf_sh_table)
 add_subdirectory(make_scenes)
 add_subdirectory(gpu_compile_probe)
 

@@ -17,7 +17,7 @@ endif()
 set(SHCLIP_GLSL_INCLUDES
   constants.glsl math.glsl spherical_harmonics.glsl polygon.glsl solid_angle.glsl horizon_clipping.glsl
   polygon_edges.glsl lobe_directions.glsl zonal_integrals_legendre.glsl zonal_integrals_axial_moments.glsl
-  small_polygon_cubature.glsl zonal_lobes.glsl shclip.glsl ggx_brdf.glsl ltc.glsl
+  small_polygon_cubature.glsl zonal_lobes.glsl shclip.glsl ggx_brdf.glsl ltc.glsl brdf_sh_table.glsl
   generated/zhf_tables.glsl generated/spherical_harmonics_tables.glsl generated/quadrature_tables.glsl)
 
 if(SHCLIP_GLSLANG_VALIDATOR)

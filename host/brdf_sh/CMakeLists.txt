@@ -1,0 +1,26 @@
+# shclip_host_brdf_sh: the BRDF's SH coefficient table of the `sh` method (assets/brdf_sh/), its
+# loader and bilinear lookup; tools/generate_brdf_sh_table writes the table through it.
+shclip_add_host_library(shclip_host_brdf_sh brdf_sh_table.cpp)
+add_library(shclip::host_brdf_sh ALIAS shclip_host_brdf_sh)
+target_link_libraries(shclip_host_brdf_sh PUBLIC shclip)
+
+shclip_add_host_unit_tests(shclip_host_brdf_sh brdf_sh_table_test)
+if(TARGET brdf_sh_table_test)
+  target_compile_definitions(brdf_sh_table_test PRIVATE
+    SHCLIP_BRDF_SH_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/brdf_sh/ggx_sh_table.bin")
+endif()
+
+# glsl/shclip/brdf_sh_table.glsl compiled as C++ (the shim of tests/glsl) against the C++ lookup;
+# label glsl like the other GLSL-as-C++ tests (needs GCC's -fsingle-precision-constant).
+if(SHCLIP_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(brdf_sh_table_glsl_test brdf_sh_table_glsl_test.cpp brdf_sh_table_glsl_shim.cpp)
+  target_include_directories(brdf_sh_table_glsl_test PRIVATE ${PROJECT_SOURCE_DIR}/glsl ${PROJECT_SOURCE_DIR}/tests/glsl)
+  set_source_files_properties(brdf_sh_table_glsl_shim.cpp PROPERTIES
+    COMPILE_OPTIONS "-fsingle-precision-constant;-ffp-contract=off")
+  target_compile_definitions(brdf_sh_table_glsl_test PRIVATE
+    SHCLIP_BRDF_SH_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/brdf_sh/ggx_sh_table.bin")
+  target_link_libraries(brdf_sh_table_glsl_test PRIVATE shclip_host_brdf_sh GTest::gtest_main)
+  gtest_discover_tests(brdf_sh_table_glsl_test PROPERTIES LABELS glsl DISCOVERY_TIMEOUT 60)
+endif()
