@@ -11,6 +11,7 @@ add_library(shclip STATIC
   polygon_integrator.cpp
   zonal_lobes.cpp
   ground_truth.cpp
+  arvo_phong.cpp
   ggx_brdf.cpp
   ltc.cpp
 )
@@ -42,6 +43,7 @@ if(SHCLIP_BUILD_TESTS)
     polygon_integrator_test
     zonal_lobes_test
     ground_truth_test
+    arvo_phong_test
     ggx_brdf_test
     ltc_test
   )
