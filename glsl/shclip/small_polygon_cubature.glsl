@@ -64,6 +64,16 @@ ShclipCubatureNode shclip_small_polygon_node(vec3 apex, vec3 edge1, vec3 edge2, 
 }
 #endif
 
+// The 6x6 nodes per fan triangle, as one loop whose trip count the shader compiler cannot see as
+// a constant (0 for order < 1, where nothing is integrated): a constant count is unrolled 36 times,
+// which costs CPU drivers (llvmpipe, lavapipe) many seconds of compile time for nothing.
+#ifndef SHCLIP_SMALL_POLYGON_NODE_COUNT
+#define SHCLIP_SMALL_POLYGON_NODE_COUNT
+int shclip_small_polygon_node_count(int order) {
+  return order >= 1 ? SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS : 0;
+}
+#endif
+
 // All order^2 SH basis integrals by the rule (0 beyond order^2).
 #ifndef SHCLIP_PROJECT_SMALL_POLYGON
 #define SHCLIP_PROJECT_SMALL_POLYGON
@@ -73,16 +83,16 @@ void shclip_project_small_polygon(ShclipPolygon polygon, int order,
   int count = order * order;
   float values[SHCLIP_MAX_COEFFICIENT_COUNT];
   vec3 apex = polygon.vertices[0];
+  int node_count = shclip_small_polygon_node_count(order);
   for (int i = 1; i + 1 < polygon.size; ++i) {
     vec3 edge1 = polygon.vertices[i] - apex, edge2 = polygon.vertices[i + 1] - apex;
     float orientation = -shclip_determinant(apex, edge1, edge2);  // library orientation: det < 0 is +
-    if (orientation == 0.0) continue;
-    for (int a = 0; a < SHCLIP_SMALL_POLYGON_GAUSS_POINTS; ++a) {
-      for (int b = 0; b < SHCLIP_SMALL_POLYGON_GAUSS_POINTS; ++b) {
-        ShclipCubatureNode node = shclip_small_polygon_node(apex, edge1, edge2, orientation, a, b);
-        shclip_evaluate_spherical_harmonics(order, node.direction, values);
-        for (int k = 0; k < count; ++k) basis_integrals[k] += node.weight * values[k];
-      }
+    // A degenerate fan triangle (orientation 0) has zero weights: it contributes nothing.
+    for (int node_index = 0; node_index < node_count; ++node_index) {
+      int a = node_index / SHCLIP_SMALL_POLYGON_GAUSS_POINTS, b = node_index % SHCLIP_SMALL_POLYGON_GAUSS_POINTS;
+      ShclipCubatureNode node = shclip_small_polygon_node(apex, edge1, edge2, orientation, a, b);
+      shclip_evaluate_spherical_harmonics(order, node.direction, values);
+      for (int k = 0; k < count; ++k) basis_integrals[k] += node.weight * values[k];
     }
   }
 }
@@ -95,25 +105,24 @@ void shclip_small_polygon_zonal_integrals(ShclipPolygon polygon, vec3 axis, int 
                                           out float zonal_integrals[SHCLIP_MAX_ORDER]) {
   for (int l = 0; l < SHCLIP_MAX_ORDER; ++l) zonal_integrals[l] = 0.0;
   vec3 apex = polygon.vertices[0];
+  int node_count = shclip_small_polygon_node_count(order);
   for (int i = 1; i + 1 < polygon.size; ++i) {
     vec3 edge1 = polygon.vertices[i] - apex, edge2 = polygon.vertices[i + 1] - apex;
     float orientation = -shclip_determinant(apex, edge1, edge2);
-    if (orientation == 0.0) continue;
-    for (int a = 0; a < SHCLIP_SMALL_POLYGON_GAUSS_POINTS; ++a) {
-      for (int b = 0; b < SHCLIP_SMALL_POLYGON_GAUSS_POINTS; ++b) {
-        ShclipCubatureNode node = shclip_small_polygon_node(apex, edge1, edge2, orientation, a, b);
-        float t = shclip_dot(axis, node.direction);
-        float previous = 1.0, current = t;  // P_0, P_1
-        zonal_integrals[0] += node.weight;
+    for (int node_index = 0; node_index < node_count; ++node_index) {
+      int a = node_index / SHCLIP_SMALL_POLYGON_GAUSS_POINTS, b = node_index % SHCLIP_SMALL_POLYGON_GAUSS_POINTS;
+      ShclipCubatureNode node = shclip_small_polygon_node(apex, edge1, edge2, orientation, a, b);
+      float t = shclip_dot(axis, node.direction);
+      float previous = 1.0, current = t;  // P_0, P_1
+      zonal_integrals[0] += node.weight;
 #if SHCLIP_MAX_ORDER > 1
-        if (order > 1) zonal_integrals[1] += node.weight * t;
+      if (order > 1) zonal_integrals[1] += node.weight * t;
 #endif
-        for (int l = 2; l < order; ++l) {
-          float next = (float(2 * l - 1) * t * current - float(l - 1) * previous) / float(l);
-          previous = current;
-          current = next;
-          zonal_integrals[l] += node.weight * current;
-        }
+      for (int l = 2; l < order; ++l) {
+        float next = (float(2 * l - 1) * t * current - float(l - 1) * previous) / float(l);
+        previous = current;
+        current = next;
+        zonal_integrals[l] += node.weight * current;
       }
     }
   }
