@@ -26,32 +26,26 @@ file(GLOB_RECURSE glsl_files CONFIGURE_DEPENDS ${glsl_dir}/shclip/*.glsl)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated})
 
-# OpenGL: the resolved source, embedded as a string.
-add_custom_command(
-  OUTPUT ${generated}/integrate_queries_gl_source.cpp
-  COMMAND $<TARGET_FILE:shclip-resolve-glsl-includes> -I ${glsl_dir} ${shader}
-          -o ${generated}/integrate_queries.resolved.comp
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/integrate_queries.resolved.comp
-          -DOUTPUT=${generated}/integrate_queries_gl_source.cpp -DNAME=kIntegrateQueriesGlslSource
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  DEPENDS ${shader} ${glsl_dir}/examples/integrate_query.glsl ${glsl_files} shclip-resolve-glsl-includes
-          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  COMMENT "Resolving the includes of integrate_queries.comp for OpenGL"
-  VERBATIM)
-
-# The same queries in a fragment shader (OpenGL only; the fragment-stage parity check).
-set(fragment_shader ${glsl_dir}/examples/integrate_queries.frag)
-add_custom_command(
-  OUTPUT ${generated}/integrate_queries_frag_gl_source.cpp
-  COMMAND $<TARGET_FILE:shclip-resolve-glsl-includes> -I ${glsl_dir} ${fragment_shader}
-          -o ${generated}/integrate_queries.resolved.frag
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/integrate_queries.resolved.frag
-          -DOUTPUT=${generated}/integrate_queries_frag_gl_source.cpp -DNAME=kIntegrateQueriesFragmentGlslSource
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  DEPENDS ${fragment_shader} ${glsl_dir}/examples/integrate_query.glsl ${glsl_files} shclip-resolve-glsl-includes
-          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  COMMENT "Resolving the includes of integrate_queries.frag for OpenGL"
-  VERBATIM)
+# OpenGL: the resolved sources of the compute shader and of the same queries in a fragment shader
+# (the fragment-stage parity check), embedded as strings.
+foreach(stage comp frag)
+  set(source ${glsl_dir}/examples/integrate_queries.${stage})
+  set(embedded ${generated}/integrate_queries_${stage}_gl_source.cpp)
+  set(symbol kIntegrateQueriesGlslSource)
+  if(stage STREQUAL "frag")
+    set(symbol kIntegrateQueriesFragmentGlslSource)
+  endif()
+  add_custom_command(
+    OUTPUT ${embedded}
+    COMMAND $<TARGET_FILE:shclip-resolve-glsl-includes> -I ${glsl_dir} ${source}
+            -o ${generated}/integrate_queries.resolved.${stage}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/integrate_queries.resolved.${stage}
+            -DOUTPUT=${embedded} -DNAME=${symbol} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    DEPENDS ${source} ${glsl_dir}/examples/integrate_query.glsl ${glsl_files} shclip-resolve-glsl-includes
+            ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    COMMENT "Resolving the includes of integrate_queries.${stage} for OpenGL"
+    VERBATIM)
+endforeach()
 
 # Vulkan: SPIR-V per integrator and shader tier (SHCLIP_MAX_ORDER x SHCLIP_MAX_POLYGON_VERTICES), as
 # C arrays (glslangValidator --vn). A CPU driver's compile time (llvmpipe/lavapipe) grows with both
@@ -98,7 +92,7 @@ add_library(shclip_gpu_compute STATIC
   gl_compute.cpp
   vulkan_compute.cpp
   shaders.cpp
-  ${generated}/integrate_queries_gl_source.cpp
+  ${generated}/integrate_queries_comp_gl_source.cpp
   ${generated}/integrate_queries_frag_gl_source.cpp
   ${spirv_headers})
 add_library(shclip::gpu_compute ALIAS shclip_gpu_compute)
