@@ -24,7 +24,7 @@ target_compile_options(shclip PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(shclip PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Test support (random polygon sets, the accuracy study): used by tests and tools, not installed.
-add_library(shclip_testing STATIC testing/accuracy_study.cpp)
+add_library(shclip_testing STATIC testing/accuracy_study.cpp testing/stability_cases.cpp)
 target_include_directories(shclip_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shclip_testing PUBLIC shclip)
 find_package(Threads REQUIRED)

@@ -24,6 +24,20 @@ std::optional<IntegrationMethod> parse_integration_method(std::string_view name)
   return std::nullopt;
 }
 
+template <typename Real>
+int max_stable_order(IntegrationMethod method) {
+  if (method == IntegrationMethod::legendre) return kMaxOrder;
+  // Measured by the stability suite (docs/stability.md): the ZHF error on the cases that are not
+  // tiny or thin crosses 1e-10 (double) between orders 17 and 18, and 1e-4 (float) at 10 or 11
+  // depending on the compiler's rounding (polygon_integrator.h).
+  return sizeof(Real) >= sizeof(double) ? 17 : 9;
+}
+
+template <typename Real>
+IntegrationMethod stable_integration_method(IntegrationMethod method, int order) {
+  return order <= max_stable_order<Real>(method) ? method : IntegrationMethod::legendre;
+}
+
 namespace {
 
 constexpr int kLanes = 2 * kMaxOrder;
@@ -60,6 +74,7 @@ template <typename Real>
 void project_polygon_onto_spherical_harmonics(const SphericalPolygon<Real>& polygon, int order,
                                               Real* basis_integrals, IntegrationMethod method) {
   validate_order(order);
+  method = stable_integration_method<Real>(method, order);
   const int count = spherical_harmonic_count(order);
   if (polygon.empty()) {
     for (int i = 0; i < count; ++i) basis_integrals[i] = 0;
@@ -140,13 +155,18 @@ ZonalHarmonicExpansion<Real>::ZonalHarmonicExpansion(int order, std::span<const 
 template <typename Real>
 Real ZonalHarmonicExpansion<Real>::integrate(const SphericalPolygon<Real>& polygon,
                                              IntegrationMethod method) const {
+  return integrate_unguarded(polygon, stable_integration_method<Real>(method, order_));
+}
+
+template <typename Real>
+Real ZonalHarmonicExpansion<Real>::integrate_unguarded(const SphericalPolygon<Real>& polygon,
+                                                       IntegrationMethod method) const {
   if (polygon.empty()) return Real(0);
   if (uses_small_polygon_rule(polygon, order_, method)) {
     Real sum = 0;
     Real values[spherical_harmonic_count(kMaxOrder)];
     const int count = spherical_harmonic_count(order_);
-    for_each_small_polygon_node(polygon, small_polygon_subdivision_level(polygon, order_),
-                                [&](const Vector3<Real>& direction, Real weight) {
+    for_each_small_polygon_rule_node(polygon, order_, [&](const Vector3<Real>& direction, Real weight) {
       evaluate_spherical_harmonics(order_, direction, values);
       Real value = 0;
       for (int i = 0; i < count; ++i) value += coefficients_[i] * values[i];
@@ -179,8 +199,7 @@ void single_lobe_zonal_integrals(const SphericalPolygon<Real>& polygon, const Ve
   for (int l = 0; l < order; ++l) zonal_integrals[l] = 0;
   if (polygon.empty()) return;
   if (uses_small_polygon_rule(polygon, order, method)) {
-    for_each_small_polygon_node(polygon, small_polygon_subdivision_level(polygon, order),
-                                [&](const Vector3<Real>& direction, Real weight) {
+    for_each_small_polygon_rule_node(polygon, order, [&](const Vector3<Real>& direction, Real weight) {
       const Real t = dot(axis, direction);
       Real previous = 1, current = t;  // P_0, P_1
       zonal_integrals[0] += weight;
@@ -221,13 +240,21 @@ Real integrate_zonal_lobe_over_polygon(const SphericalPolygon<Real>& polygon, co
       shape.kind == LobeKind::clamped_cosine ||
       (shape.kind == LobeKind::phong && shape.exponent == std::floor(shape.exponent));
   if (clamped_polynomial) {
-    const int power = shape.kind == LobeKind::clamped_cosine ? 1 : static_cast<int>(shape.exponent);
-    if (order < power + 1)
-      throw InvalidInput("a clamped cos^" + std::to_string(power) + " lobe needs order >= " +
-                         std::to_string(power + 1) + ", got " + std::to_string(order));
+    // Compared before the conversion to int: an exponent beyond int's range (1e30, found by the
+    // fuzz test) must be rejected, not converted (undefined behaviour).
+    const Real exponent = shape.kind == LobeKind::clamped_cosine ? Real(1) : shape.exponent;
+    if (!(exponent + 1 <= Real(order))) {
+      if (exponent < Real(kMaxOrder))
+        throw InvalidInput("a clamped cos^" + std::to_string(int(exponent)) + " lobe needs order >= " +
+                           std::to_string(int(exponent) + 1) + ", got " + std::to_string(order));
+      throw InvalidInput("a clamped cos^n lobe needs order >= n + 1 <= " + std::to_string(kMaxOrder) +
+                         ", got n = " + std::to_string(exponent));
+    }
+    const int power = static_cast<int>(exponent);
     // max(0, t)^n is t^n on the lobe's hemisphere: clip, then t^n = sum_l a_l P_l(t).
     const SphericalPolygon<Real> clipped = clip_polygon_to_hemisphere(polygon, unit_axis);
-    single_lobe_zonal_integrals(clipped, unit_axis, power + 1, method, zonal_integrals);
+    single_lobe_zonal_integrals(clipped, unit_axis, power + 1, stable_integration_method<Real>(method, power + 1),
+                                zonal_integrals);
     Real monomial[kMaxOrder];
     monomial_legendre_coefficients(power, monomial);
     Real sum = 0;
@@ -239,7 +266,8 @@ Real integrate_zonal_lobe_over_polygon(const SphericalPolygon<Real>& polygon, co
   }
   Real coefficients[kMaxOrder];
   zonal_lobe_coefficients(shape, order, coefficients);
-  single_lobe_zonal_integrals(polygon, unit_axis, order, method, zonal_integrals);
+  single_lobe_zonal_integrals(polygon, unit_axis, order, stable_integration_method<Real>(method, order),
+                              zonal_integrals);
   Real sum = 0;
   for (int l = 0; l < order; ++l)
     sum += coefficients[l] * std::sqrt(Real(2 * l + 1) / (4 * std::numbers::pi_v<Real>)) * zonal_integrals[l];
@@ -253,6 +281,8 @@ Real apply_light_sidedness(Real signed_integral, Real signed_solid_angle, LightS
 }
 
 #define SHCLIP_INSTANTIATE(Real)                                                                  \
+  template int max_stable_order<Real>(IntegrationMethod);                                         \
+  template IntegrationMethod stable_integration_method<Real>(IntegrationMethod, int);             \
   template void project_polygon_onto_spherical_harmonics<Real>(const SphericalPolygon<Real>&, int, \
                                                                Real*, IntegrationMethod);         \
   template void project_polygon_by_boundary_formulas<Real>(const SphericalPolygon<Real>&, int, Real*, \

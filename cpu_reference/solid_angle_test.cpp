@@ -75,6 +75,25 @@ TEST(SolidAngle, AboveTwoPiForAPolygonInNoHemisphere) {
   EXPECT_NEAR(polygon_solid_angle(make_spherical_polygon<double>(crown)), expected, 1e-13);
 }
 
+TEST(SolidAngle, ExactHemisphereWithEveryVertexOnOneGreatCircle) {
+  // The upper hemisphere bounded by vertices on z = 0, which lie in no open hemisphere: a fan from
+  // v0 would consist of degenerate triangles. Decreasing azimuth is counter-clockwise seen from
+  // the centre, so the region is the upper hemisphere, 2 pi; reversed, it is the lower one, also
+  // 2 pi (for a polygon in no open hemisphere the convention is the region enclosed
+  // counter-clockwise, with an area in (0, 4 pi)).
+  for (int n : {4, 5, 8}) {
+    std::vector<V> v;
+    for (int i = 0; i < n; ++i) v.push_back({std::cos(-2 * kPi * i / n), std::sin(-2 * kPi * i / n), 0.0});
+    if (n == 4) v = {{1, 0, 0}, {0, -1, 0}, {-1, 0, 0}, {0, 1, 0}};  // exact coordinates
+    const auto polygon = make_spherical_polygon<double>(v);
+    EXPECT_NEAR(polygon_solid_angle(polygon), 2 * kPi, 1e-13) << n;
+    EXPECT_NEAR(polygon_solid_angle(reversed(polygon)), 2 * kPi, 1e-13) << n;
+    std::vector<Vector3<float>> vf;
+    for (const V& x : v) vf.push_back(Vector3<float>(x));
+    EXPECT_NEAR(polygon_solid_angle(make_spherical_polygon<float>(vf)), 2 * kPi, 4e-6) << n;
+  }
+}
+
 TEST(SolidAngle, AbovePiInOneHemisphere) {
   std::vector<V> square;
   for (int i = 0; i < 4; ++i) square.push_back(from_polar(1.5, -2 * kPi * i / 4));

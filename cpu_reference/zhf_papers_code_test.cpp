@@ -49,10 +49,12 @@ TEST(Accuracy, ZonalHarmonicFactorisationIsAtLeastAsAccurateAsThePapersCode) {
   for (const Bound& bound : papers_code) {
     std::vector<double> basis_double(count);
     std::vector<float> basis_float(count);
-    project_polygon_onto_spherical_harmonics(polygon_double, bound.order, basis_double.data(),
-                                             IntegrationMethod::zonal_harmonic_factorization);
-    project_polygon_onto_spherical_harmonics(polygon_float, bound.order, basis_float.data(),
-                                             IntegrationMethod::zonal_harmonic_factorization);
+    // The route itself, unguarded (the public functions fall back to Legendre above
+    // max_stable_order); ZHF has no small-polygon rule, so this is its whole route.
+    project_polygon_by_boundary_formulas(polygon_double, bound.order, basis_double.data(),
+                                         IntegrationMethod::zonal_harmonic_factorization);
+    project_polygon_by_boundary_formulas(polygon_float, bound.order, basis_float.data(),
+                                         IntegrationMethod::zonal_harmonic_factorization);
     double error_double = 0, error_float = 0;
     for (int i = 0; i < bound.order * bound.order; ++i) {
       error_double = std::fmax(error_double, std::fabs(static_cast<double>(basis_double[i] - reference.values[i])));

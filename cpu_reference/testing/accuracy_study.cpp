@@ -35,7 +35,12 @@ void measure(const TestPolygon& test_polygon, const std::vector<long double>& re
   const SphericalPolygon<Real> polygon = make_spherical_polygon<Real>(vertices);
   std::vector<Real> basis(spherical_harmonic_count(kMaxOrder));
   for (int order = 1; order <= series.max_order; ++order) {
-    project_polygon_onto_spherical_harmonics(polygon, order, basis.data(), series.method);
+    // The ZHF series measure the route itself at every order: boundary formulas, unguarded (the
+    // public functions fall back to Legendre above max_stable_order; ZHF has no small-polygon rule).
+    if (series.method == IntegrationMethod::legendre)
+      project_polygon_onto_spherical_harmonics(polygon, order, basis.data(), series.method);
+    else
+      project_polygon_by_boundary_formulas(polygon, order, basis.data(), series.method);
     double error = 0;
     for (int i = 0; i < order * order; ++i) {
       if (!std::isfinite(basis[i])) series.any_non_finite = true;

@@ -18,18 +18,29 @@ float shclip_triangle_solid_angle(vec3 a, vec3 b, vec3 c) {
 }
 #endif
 
-// Solid angle in steradians by a fan (v0, v_i, v_i+1). The fan measures the region that does not
-// contain -v0: for a polygon in an open hemisphere that is the region inside the hemisphere;
-// otherwise the convention wants the region enclosed counter-clockwise, whose area is the fan's
-// value modulo 4 pi. An empty polygon has solid angle 0.
+// Solid angle in steradians by a fan (apex, v_i, v_i+1), which measures the region that does not
+// contain -apex (C++: polygon_solid_angle). For a polygon in an open hemisphere the apex is v0 and
+// that region is the one inside the hemisphere. Otherwise the convention wants the region enclosed
+// counter-clockwise, whose area is the fan's value modulo 4 pi; there the apex is the direction of
+// the polygon's vector area (-sum v_i x v_i+1), since from v0 an exact hemisphere (vertices on one
+// great circle) would give a fan of degenerate triangles and 0 instead of 2 pi. An empty polygon has
+// solid angle 0.
 #ifndef SHCLIP_POLYGON_SOLID_ANGLE
 #define SHCLIP_POLYGON_SOLID_ANGLE
 float shclip_polygon_solid_angle(ShclipPolygon polygon) {
-  if (shclip_polygon_is_empty(polygon)) return 0.0;
+  bool in_open_hemisphere = shclip_lies_in_open_hemisphere(polygon);
+  vec3 vector_area = vec3(0.0);
+  for (int i = 0; i < polygon.size; ++i)
+    vector_area += cross(shclip_normalize(polygon.vertices[i]),
+                         shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, polygon.size)]));
+  bool central_apex = !in_open_hemisphere && shclip_dot(vector_area, vector_area) > 0.0;
+  vec3 apex = central_apex ? -shclip_normalize(vector_area) : polygon.vertices[0];
+  int first = central_apex ? 0 : 1;
   float solid_angle = 0.0;
-  for (int i = 1; i + 1 < polygon.size; ++i)
-    solid_angle += shclip_triangle_solid_angle(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
-  if (solid_angle < 0.0 && !shclip_lies_in_open_hemisphere(polygon)) solid_angle += 4.0 * SHCLIP_PI;
-  return solid_angle;
+  for (int i = first; i < polygon.size - first; ++i)  // v0's fan: i = 1 .. n-2; else all n edges
+    solid_angle += shclip_triangle_solid_angle(apex, polygon.vertices[i],
+                                               polygon.vertices[shclip_next_vertex_index(i, polygon.size)]);
+  if (solid_angle < 0.0 && !in_open_hemisphere) solid_angle += 4.0 * SHCLIP_PI;
+  return shclip_polygon_is_empty(polygon) ? 0.0 : solid_angle;
 }
 #endif

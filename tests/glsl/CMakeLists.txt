@@ -17,7 +17,7 @@ endif()
 set(SHCLIP_GLSL_INCLUDES
   constants.glsl math.glsl spherical_harmonics.glsl polygon.glsl solid_angle.glsl horizon_clipping.glsl
   polygon_edges.glsl lobe_directions.glsl zonal_integrals_legendre.glsl zonal_integrals_axial_moments.glsl
-  small_polygon_cubature.glsl zonal_lobes.glsl shclip.glsl ggx_brdf.glsl ltc.glsl brdf_sh_table.glsl
+  small_polygon_cubature.glsl zonal_lobes.glsl shclip.glsl ggx_brdf.glsl ltc.glsl brdf_sh_table.glsl arvo_phong.glsl
   generated/zhf_tables.glsl generated/spherical_harmonics_tables.glsl generated/quadrature_tables.glsl)
 
 if(SHCLIP_GLSLANG_VALIDATOR)
@@ -99,6 +99,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     COMPILE_OPTIONS "-fsingle-precision-constant;-ffp-contract=off")
   target_link_libraries(glsl_as_cpp_test PRIVATE shclip_testing GTest::gtest_main)
   gtest_discover_tests(glsl_as_cpp_test PROPERTIES LABELS glsl DISCOVERY_TIMEOUT 60)
+  # arvo_phong.glsl as C++ against the C++ Arvo baseline (float and double).
+  add_executable(arvo_glsl_as_cpp_test arvo_glsl_as_cpp_test.cpp arvo_glsl_shim.cpp)
+  target_include_directories(arvo_glsl_as_cpp_test PRIVATE ${SHCLIP_GLSL_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  set_source_files_properties(arvo_glsl_shim.cpp PROPERTIES COMPILE_OPTIONS "-fsingle-precision-constant;-ffp-contract=off")
+  target_link_libraries(arvo_glsl_as_cpp_test PRIVATE shclip_testing GTest::gtest_main)
+  gtest_discover_tests(arvo_glsl_as_cpp_test PROPERTIES LABELS glsl DISCOVERY_TIMEOUT 60)
   # ggx_brdf.glsl and ltc.glsl as C++ against the C++ BRDF and LTC.
   add_executable(ltc_glsl_as_cpp_test ltc_glsl_as_cpp_test.cpp ltc_glsl_shim.cpp)
   target_include_directories(ltc_glsl_as_cpp_test PRIVATE ${SHCLIP_GLSL_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

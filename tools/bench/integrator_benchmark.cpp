@@ -5,7 +5,7 @@
 //     BM_Integrate/<method>/<precision>/<case>/<shape>/<order>
 //   method:    legendre | zhf                      (integration_method_name)
 //   precision: float | double
-//   case:      cached     ZonalHarmonicExpansion built once outside the loop; integrate() timed
+//   case:      cached     ZonalHarmonicExpansion built once outside the loop; integrate_unguarded() timed
 //              uncached   integrate_spherical_harmonics_over_polygon (projects, then a dot product)
 //              projection project_polygon_onto_spherical_harmonics (all order^2 basis integrals)
 //              lobe_hg    integrate_zonal_lobe_over_polygon with a Henyey-Greenstein lobe, g = 0.6
@@ -186,8 +186,17 @@ struct Config {
   int shape;
 };
 
+// The public functions replace ZHF by Legendre above max_stable_order (the ZHF guard,
+// polygon_integrator.h). The cached case times the ZHF route itself (integrate_unguarded); the
+// uncached, projection and lobe cases time the public functions, and a run where the guard
+// substituted Legendre is labelled "ZHF guard: Legendre" (the summary script marks it with '+').
 template <typename Real>
-void label_inputs(benchmark::State& state, const Inputs<Real>& inputs, int order, IntegrationMethod method) {
+void label_inputs(benchmark::State& state, const Inputs<Real>& inputs, int order, IntegrationMethod method,
+                  bool guarded = true) {
+  if (guarded && shclip::stable_integration_method<Real>(method, order) != method) {
+    state.SetLabel("ZHF guard: Legendre");
+    return;
+  }
   if (method != IntegrationMethod::legendre) return;
   for (const SphericalPolygon<Real>& polygon : inputs.polygons)
     if (shclip::small_polygon_rule_applies(polygon, order)) {
@@ -208,12 +217,12 @@ template <typename Real>
 void bm_cached(benchmark::State& state, Config config) {
   const int order = static_cast<int>(state.range(0));
   const Inputs<Real>& inputs = inputs_for<Real>(config.shape);
-  label_inputs(state, inputs, order, config.method);
+  label_inputs(state, inputs, order, config.method, /*guarded=*/false);
   const shclip::ZonalHarmonicExpansion<Real> expansion(
       order, std::span<const Real>(inputs.coefficients.data(), static_cast<size_t>(order * order)));
   unsigned copy = 0;
   for (auto _ : state) {
-    Real result = expansion.integrate(inputs.polygons[copy], config.method);
+    Real result = expansion.integrate_unguarded(inputs.polygons[copy], config.method);
     benchmark::DoNotOptimize(result);
     copy = (copy + 1) & (kCopies - 1);
   }

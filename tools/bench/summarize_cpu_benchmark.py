@@ -10,7 +10,8 @@ give one table per shape: rows = order, columns = method/precision/case, cells =
 per integral in microseconds (CPU time unless --metric=real_time). With --benchmark_repetitions=N the
 "median" aggregate is used; without aggregates, the median of the individual runs (one per
 repetition) is used. Other benchmarks, and runs that reported an error, are skipped. A cell marked
-'*' timed the small-polygon rule instead of the boundary formulas (the run's label says so).
+'*' timed the small-polygon rule instead of the boundary formulas, and '+' the Legendre method
+that the ZHF guard substitutes above max_stable_order (the run's label says so).
 
 Examples:
     shclip-bench-cpu --benchmark_repetitions=5 --benchmark_out=cpu.json --benchmark_out_format=json
@@ -33,6 +34,8 @@ CASE_ORDER = ["cached", "uncached", "projection", "lobe_hg"]
 SHAPE_ORDER = ["triangle", "octagon"]
 # The label shclip-bench-cpu gives a run in which the small-polygon rule replaced the boundary route.
 SMALL_POLYGON_LABEL = "small-polygon rule"
+# The label of a run in which the library's ZHF guard replaced ZHF by Legendre (public functions).
+ZHF_GUARD_LABEL = "ZHF guard: Legendre"
 
 
 def rank(value, preferred):
@@ -134,7 +137,8 @@ def markdown_tables(summary):
                 if result is None:
                     cells.append("-")
                 else:
-                    cells.append(format_us(result[0]) + ("*" if SMALL_POLYGON_LABEL in result[3] else ""))
+                    cells.append(format_us(result[0]) + ("*" if SMALL_POLYGON_LABEL in result[3] else "")
+                                 + ("+" if ZHF_GUARD_LABEL in result[3] else ""))
             lines.append(f"| {order} | " + " | ".join(cells) + " |")
         lines.append("")
     return "\n".join(lines)
@@ -198,6 +202,9 @@ def main():
     print(markdown_tables(summary))
     if any(SMALL_POLYGON_LABEL in v[3] for v in summary.values()):
         print("\\* the small-polygon rule (cubature), not the boundary formulas, was timed.")
+        print()
+    if any(ZHF_GUARD_LABEL in v[3] for v in summary.values()):
+        print("\\+ the public function's ZHF guard used Legendre at this order (max_stable_order).")
         print()
     if args.csv:
         write_csv(args.csv, summary)

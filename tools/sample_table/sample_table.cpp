@@ -74,7 +74,7 @@ void measure(const SamplePolygon& sample, int order, shclip::IntegrationMethod m
   std::vector<double> times;
   for (int r = 0; r < repetitions; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    value = expansion.integrate(polygon, method);
+    value = expansion.integrate_unguarded(polygon, method);  // zhf as asked, even where it breaks
     times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
   }
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
@@ -102,7 +102,9 @@ int main(int argc, char** argv) {
           "usage: shclip-sample-table [--orders 2,5,10,20,40] [--repetitions 101]\n"
           "Integrates a Henyey-Greenstein lobe (g = 0.6) truncated to order N over sample polygons with\n"
           "both integrators in float and double. error = |value - ground truth| / solid angle;\n"
-          "time = median over the repetitions of one integral with the SH-to-zonal conversion cached.\n");
+          "time = median over the repetitions of one integral with the SH-to-zonal conversion cached.\n"
+          "zhf is the ZHF route itself at every order; the library's public functions use Legendre\n"
+          "instead above max_stable_order (9 in float, 17 in double), where the table shows zhf break.\n");
       return 0;
     } else {
       std::fprintf(stderr, "shclip-sample-table: unknown or incomplete option %s (see --help)\n", flag.c_str());
@@ -116,6 +118,9 @@ int main(int argc, char** argv) {
     }
   const Vector3<double> axis = normalize(Vector3<double>(0.3, 0.4, 0.87));
   const int max_order = *std::max_element(orders.begin(), orders.end());
+  std::printf("zhf = the ZHF route unguarded (the public API uses legendre above order %d in float, %d in double)\n\n",
+              shclip::max_stable_order<float>(shclip::IntegrationMethod::zonal_harmonic_factorization),
+              shclip::max_stable_order<double>(shclip::IntegrationMethod::zonal_harmonic_factorization));
   std::printf("| polygon | solid angle (sr) | order | method | precision | value | error | time (us) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const SamplePolygon& sample : sample_polygons()) {
