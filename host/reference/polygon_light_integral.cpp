@@ -100,7 +100,32 @@ void integrate_in_shells(const SphericalPolygon<double>& polygon, const Vector3<
   pieces.add(inside);
 }
 
+// The phong BRDF of polygon_light_integral.h in the shading frame (view and light unit, +z the
+// normal): 0 for a light below the horizon, like evaluate_brdf.
+LongVector phong_brdf(const GgxMaterial<long double>& material, int exponent, const LongVector& view,
+                      const LongVector& light) {
+  if (!(light.z > 0) || !(view.z > 0)) return LongVector(0, 0, 0);
+  const LongVector mirror(-view.x, -view.y, view.z);
+  const long double t = std::min(1.0L, dot(mirror, light));
+  const long double lobe =
+      t > 0 ? (exponent + 2.0L) / (2.0L * std::numbers::pi_v<long double>) * std::pow(t, static_cast<long double>(exponent))
+            : (exponent == 0 ? 1.0L / std::numbers::pi_v<long double> : 0.0L);
+  const long double diffuse = 1.0L / std::numbers::pi_v<long double>;
+  return LongVector(material.diffuse_albedo.x * diffuse + material.f0.x * lobe,
+                    material.diffuse_albedo.y * diffuse + material.f0.y * lobe,
+                    material.diffuse_albedo.z * diffuse + material.f0.z * lobe);
+}
+
 }  // namespace
+
+const char* reference_brdf_name(ReferenceBrdf brdf) { return brdf == ReferenceBrdf::phong ? "phong" : "ggx"; }
+
+GgxMaterial<long double> reference_brdf_material(const Material& material, ReferenceBrdf brdf) {
+  if (brdf == ReferenceBrdf::ggx) return reference_brdf_material(material);
+  Material any_roughness = material;
+  any_roughness.roughness = 1.0f;  // f0 and the albedo do not depend on it
+  return reference_brdf_material(any_roughness);
+}
 
 GgxMaterial<long double> reference_brdf_material(const Material& material) {
   try {
@@ -147,7 +172,8 @@ LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPo
   const ground_truth::Integrand integrand = [&](const ground_truth::Direction& direction, long double* values) {
     // L_light f(v, l) cos(theta_l), per channel; f is 0 below the horizon (rounding at the clipped
     // edge), where the integrand's limit is 0 too.
-    const LongVector brdf = evaluate_brdf(material, view, direction);
+    const LongVector brdf = point.brdf == ReferenceBrdf::phong ? phong_brdf(material, point.phong_exponent, view, direction)
+                                                               : evaluate_brdf(material, view, direction);
     const long double cosine = direction.z > 0 ? direction.z : 0.0L;
     values[0] = radiance[0] * brdf.x * cosine;
     values[1] = radiance[1] * brdf.y * cosine;
@@ -164,7 +190,11 @@ LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPo
   // each tolerance is relative to that piece's own max |f|. Pieces that miss the polygon are
   // empty and cost nothing; broad lobes (no square below kLargestHalfWidth) are not cut.
   std::vector<double> half_widths;
-  for (double width = kInnermostHalfWidthPerAlpha * static_cast<double>(material.alpha); width < kLargestHalfWidth;
+  // A Phong lobe max(0, r . l)^n falls to 1/e at sqrt(2 / n) rad: the width of a GGX lobe of
+  // alpha = sqrt(2 / (n + 2)) (the mapping n = 2 / alpha^2 - 2 of material.h).
+  const double lobe_alpha = point.brdf == ReferenceBrdf::phong ? std::sqrt(2.0 / (point.phong_exponent + 2.0))
+                                                               : static_cast<double>(material.alpha);
+  for (double width = kInnermostHalfWidthPerAlpha * lobe_alpha; width < kLargestHalfWidth;
        width *= kShellRatio)
     half_widths.push_back(width);
   PieceIntegrator pieces(integrand, options);

@@ -45,12 +45,22 @@ inline ground_truth::QuadratureOptions reference_quadrature_options() {
   return {kReferenceRelativeTolerance, kReferenceMaximumDepth};
 }
 
+// The BRDF the reference integrates:
+//   ggx    the shared BRDF above (every method but `arvo` is compared with it);
+//   phong  the `arvo` method's BRDF: Lambert plus a normalized Phong lobe about the mirror
+//          direction r of the view, f = diffuse_albedo / pi + f0 (n + 2) / (2 pi) max(0, r . l)^n
+//          (arvo_phong.h), n = phong_integer_exponent of the material; alpha is not used.
+enum class ReferenceBrdf { ggx, phong };
+const char* reference_brdf_name(ReferenceBrdf brdf);
+
 // A surface point as the G-buffer describes it. Directions need not be unit length.
 struct ShadingPoint {
   glm::dvec3 position{0.0};
   glm::dvec3 normal{0.0, 0.0, 1.0};
   glm::dvec3 view_direction{0.0, 0.0, 1.0};  // from the point towards the viewer
-  GgxMaterial<long double> material;
+  GgxMaterial<long double> material;         // f0 and diffuse_albedo; alpha for ggx
+  ReferenceBrdf brdf = ReferenceBrdf::ggx;
+  int phong_exponent = 0;  // phong: n, 0..kMaxRenderedPhongExponent
 };
 
 struct LightIntegral {
@@ -63,6 +73,8 @@ struct LightIntegral {
 // double, from the glTF factors). Throws InvalidInput naming the material for roughness 0 (a
 // mirror has no GGX lobe, so it has no reference) or factors outside [0, 1].
 GgxMaterial<long double> reference_brdf_material(const Material& material);
+// The same for `brdf`: for phong, roughness 0 is allowed (alpha is left 1, unused).
+GgxMaterial<long double> reference_brdf_material(const Material& material, ReferenceBrdf brdf);
 
 // L_out of the point under the light (see above). Throws InvalidInput for a zero or non-finite
 // normal or view direction.

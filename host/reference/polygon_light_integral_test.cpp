@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "reference_test_support.h"
+#include "shclip/arvo_phong.h"
 #include "shclip/errors.h"
+#include "shclip/polygon_integrator.h"
 
 namespace shclip::host {
 namespace {
@@ -174,6 +176,48 @@ TEST(PolygonLightIntegral, RejectsBadNormalsViewsAndMirrorMaterials) {
     EXPECT_NE(std::string(error.what()).find("material 'mirror'"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("roughness"), std::string::npos) << error.what();
   }
+}
+
+}  // namespace
+}  // namespace shclip::host
+
+namespace shclip::host {
+namespace {
+
+// The phong BRDF against Arvo's closed form (cpu_reference/arvo_phong.h, an independent method):
+// f0 times the Phong lobe's brdf_times_cosine plus the Lambert part (the n = 0 lobe is Lambert's
+// 1/pi), per channel, for exponents from broad to sharp, with the light whole and cut by the horizon.
+TEST(PolygonLightIntegral, PhongBrdfMatchesArvosClosedForm) {
+  const Material material = make_metallic_roughness_material("phong", glm::vec3(0.9f, 0.5f, 0.2f), 0.3f, 0.0f, false, 40.0f);
+  const GgxMaterial<long double> parameters = reference_brdf_material(material, ReferenceBrdf::phong);
+  for (const int exponent : {0, 1, 10, 100, 1000})
+    for (const dvec3 position : {dvec3(0.2, 0.1, 0.0), dvec3(0.0, 0.0, 0.9)}) {
+      const PolygonLight light = ceiling_quad(1.0, 0.3);
+      const dvec3 normal = glm::normalize(dvec3(0.3, 0.0, 1.0));
+      // The view whose mirror direction points at the light's centre (a peak on the light).
+      const dvec3 to_light = glm::normalize(light.centroid - position);
+      const dvec3 view = 2.0 * glm::dot(to_light, normal) * normal - to_light;
+      ShadingPoint point{position, normal, view, parameters, ReferenceBrdf::phong, exponent};
+      const LightIntegral reference = integrate_polygon_light(light, point);
+
+      std::vector<Vector3<double>> directions;
+      for (const dvec3& v : light.vertices) directions.emplace_back(v.x - position.x, v.y - position.y, v.z - position.z);
+      const auto polygon = make_spherical_polygon<double>(std::span<const Vector3<double>>(directions));
+      const Vector3<double> n(normal.x, normal.y, normal.z);
+      const dvec3 mirror = 2.0 * glm::dot(view, normal) * normal - view;
+      const Vector3<double> r(mirror.x, mirror.y, mirror.z);
+      const double lobe = integrate_phong_over_polygon_light(polygon, n, r, exponent, LightSidedness::one_sided)
+                              .brdf_times_cosine;
+      const double lambert = integrate_phong_over_polygon_light(polygon, n, n, 0, LightSidedness::one_sided)
+                                 .brdf_times_cosine;
+      ASSERT_GT(reference.radiance.r, 0.0);
+      for (int c = 0; c < 3; ++c) {
+        const double expected = light.radiance[c] * (static_cast<double>(parameters.f0[c]) * lobe +
+                                                     static_cast<double>(parameters.diffuse_albedo[c]) * lambert);
+        EXPECT_NEAR(reference.radiance[c], expected, reference.error_estimate + 1e-9 * expected)
+            << "n = " << exponent << ", channel " << c << ", z = " << position.z;
+      }
+    }
 }
 
 }  // namespace

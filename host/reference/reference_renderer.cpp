@@ -15,9 +15,15 @@
 namespace shclip::host {
 namespace {
 
-// The shared BRDF of every material a surface pixel uses; throws for a G-buffer that does not
+// A material as the reference integrates it (polygon_light_integral.h).
+struct PixelMaterial {
+  GgxMaterial<long double> material;
+  int phong_exponent = 0;
+};
+
+// The BRDF parameters of every material a surface pixel uses; throws for a G-buffer that does not
 // match its size or the scene, and for a used material the reference cannot integrate.
-std::vector<GgxMaterial<long double>> checked_materials(const GBuffer& gbuffer, const Scene& scene) {
+std::vector<PixelMaterial> checked_materials(const GBuffer& gbuffer, const Scene& scene, ReferenceBrdf brdf) {
   const std::size_t pixels = static_cast<std::size_t>(std::max(gbuffer.width, 0)) *
                              static_cast<std::size_t>(std::max(gbuffer.height, 0));
   if (gbuffer.width <= 0 || gbuffer.height <= 0 || gbuffer.hit.size() != pixels || gbuffer.position.size() != pixels ||
@@ -36,19 +42,21 @@ std::vector<GgxMaterial<long double>> checked_materials(const GBuffer& gbuffer, 
     }
     used[static_cast<std::size_t>(index)] = true;
   }
-  std::vector<GgxMaterial<long double>> materials(scene.materials.size());
+  std::vector<PixelMaterial> materials(scene.materials.size());
   for (std::size_t i = 0; i < materials.size(); ++i) {
-    if (used[i]) materials[i] = reference_brdf_material(scene.materials[i]);
+    if (used[i])
+      materials[i] = {reference_brdf_material(scene.materials[i], brdf), phong_integer_exponent(scene.materials[i])};
   }
   return materials;
 }
 
 // The sum over the scene's lights, in their order, at a surface pixel of the G-buffer.
 LightIntegral shade_surface_pixel(const Scene& scene, const GBuffer& gbuffer, std::size_t pixel,
-                                  const GgxMaterial<long double>& material,
+                                  const PixelMaterial& material, ReferenceBrdf brdf,
                                   const ground_truth::QuadratureOptions& quadrature) {
   const ShadingPoint point{glm::dvec3(gbuffer.position[pixel]), glm::dvec3(gbuffer.normal[pixel]),
-                           glm::dvec3(gbuffer.view_direction[pixel]), material};
+                           glm::dvec3(gbuffer.view_direction[pixel]), material.material, brdf,
+                           material.phong_exponent};
   LightIntegral sum;
   for (const PolygonLight& light : scene.lights) {
     const LightIntegral integral = integrate_polygon_light(light, point, quadrature);
@@ -67,7 +75,7 @@ double largest_channel(const RgbImage& image, std::size_t pixel) {
 }  // namespace
 
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options) {
-  const std::vector<GgxMaterial<long double>> materials = checked_materials(gbuffer, scene);
+  const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
 
   ReferenceRender render;
@@ -89,7 +97,8 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
         render.pixel_kind[pixel] = PixelKind::emitter;
       } else if (gbuffer.hit[pixel]) {
         const LightIntegral shading = shade_surface_pixel(
-            scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], options.quadrature);
+            scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], options.brdf,
+            options.quadrature);
         radiance = shading.radiance;
         render.pixel_kind[pixel] = PixelKind::surface;
         render.error_estimate[pixel] = static_cast<float>(shading.error_estimate);
@@ -122,8 +131,9 @@ ReferenceRender render_reference(const Scene& scene, int width, int height, cons
 
 FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GBuffer& gbuffer,
                                                     const ReferenceRender& render, int pixel_count,
-                                                    const ground_truth::QuadratureOptions& finer, int thread_count) {
-  const std::vector<GgxMaterial<long double>> materials = checked_materials(gbuffer, scene);
+                                                    const ground_truth::QuadratureOptions& finer, int thread_count,
+                                                    ReferenceBrdf brdf) {
+  const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, brdf);
   std::vector<std::size_t> surface;
   std::size_t worst = 0;
   double worst_relative = -1.0;
@@ -146,7 +156,7 @@ FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GB
   const auto shade = [&](int i) {
     const std::size_t pixel = chosen[static_cast<std::size_t>(i)];
     fine[static_cast<std::size_t>(i)] = shade_surface_pixel(
-        scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], finer);
+        scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], brdf, finer);
   };
   for_each_row_in_parallel(static_cast<int>(chosen.size()), thread_count, shade, {});
 

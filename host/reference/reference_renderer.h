@@ -31,6 +31,8 @@ namespace shclip::host {
 struct ReferenceRenderOptions {
   ground_truth::QuadratureOptions quadrature = reference_quadrature_options();
   int thread_count = 2;  // std::thread workers (the calling thread is one); <= 0: all cores
+  // The BRDF integrated (polygon_light_integral.h): the shared GGX one, or Phong for `arvo`.
+  ReferenceBrdf brdf = ReferenceBrdf::ggx;
   // Called after each finished row with (rows finished, total rows), from the worker threads but
   // never concurrently and with a rising count; may be empty (RenderProgressPrinter fits).
   std::function<void(int, int)> progress;
@@ -80,7 +82,7 @@ struct FinerQuadratureCheck {
 FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GBuffer& gbuffer,
                                                     const ReferenceRender& render, int pixel_count,
                                                     const ground_truth::QuadratureOptions& finer = finer_quadrature_options(),
-                                                    int thread_count = 2);
+                                                    int thread_count = 2, ReferenceBrdf brdf = ReferenceBrdf::ggx);
 
 // The per-pixel error estimates as an image (for an EXR file beside the render): R = the absolute
 // estimate (radiance units, a bound for every channel), G = the estimate relative to the pixel's

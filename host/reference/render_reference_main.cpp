@@ -18,7 +18,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: shclip-render-reference SCENE.gltf --size WxH --out FILE.exr [--png FILE.png]\n"
-    "                               [--error-out FILE.exr] [--threads N] [--tolerance T] [--check N] [--quiet]\n";
+    "                               [--error-out FILE.exr] [--threads N] [--tolerance T] [--check N]\n"
+    "                               [--brdf ggx|phong] [--quiet]\n";
 
 constexpr const char* kHelp =
     "\n"
@@ -37,6 +38,9 @@ constexpr const char* kHelp =
     "  --check N         afterwards recompute N surface pixels (evenly spaced, and the one with the\n"
     "                    largest relative error estimate) with a finer quadrature (tolerance %.0Le,\n"
     "                    depth %d) and print the largest differences\n"
+    "  --brdf ggx|phong  the BRDF integrated: ggx, the shared Lambert + GGX BRDF (default), or phong,\n"
+    "                    Lambert + f0 times the normalized Phong lobe of the material's integer exponent\n"
+    "                    (the `arvo` method's BRDF)\n"
     "  --quiet           no progress line on stderr\n"
     "\n"
     "Prints the scene, the time and the largest error estimate. Exit code 0 on success, 1 when the\n"
@@ -60,6 +64,7 @@ struct Arguments {
   int check_pixels = 0;
   long double tolerance = shclip::host::kReferenceRelativeTolerance;
   bool quiet = false;
+  shclip::host::ReferenceBrdf brdf = shclip::host::ReferenceBrdf::ggx;
 };
 
 // Parses argv into arguments; returns an error message, or "" on success.
@@ -76,7 +81,7 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
       continue;
     }
     if (flag != "--size" && flag != "--out" && flag != "--png" && flag != "--error-out" && flag != "--threads" &&
-        flag != "--tolerance" && flag != "--check")
+        flag != "--tolerance" && flag != "--check" && flag != "--brdf")
       return "unknown option '" + flag + "'";
     if (i + 1 >= argc) return flag + " needs a value";
     const std::string value = argv[++i];
@@ -84,6 +89,10 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     else if (flag == "--out") arguments.out = value;
     else if (flag == "--png") arguments.png = value;
     else if (flag == "--error-out") arguments.error_out = value;
+    else if (flag == "--brdf") {
+      if (value != "ggx" && value != "phong") return "bad --brdf '" + value + "' (ggx or phong)";
+      arguments.brdf = value == "phong" ? shclip::host::ReferenceBrdf::phong : shclip::host::ReferenceBrdf::ggx;
+    }
     else if (flag == "--threads" || flag == "--check") {
       char* end = nullptr;
       const long number = std::strtol(value.c_str(), &end, 10);
@@ -132,13 +141,14 @@ int main(int argc, char** argv) {
     const LoadedScene loaded = load_gltf_scene(arguments.scene);
     for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     const Scene& scene = loaded.scene;
-    std::printf("%s: %zu triangles, %zu materials, %zu lights; %d x %d, %d thread(s), tolerance %.3Lg\n",
+    std::printf("%s: %zu triangles, %zu materials, %zu lights; %d x %d, %d thread(s), tolerance %.3Lg, BRDF %s\n",
                 arguments.scene.c_str(), scene.triangle_count(), scene.materials.size(), scene.lights.size(), size.width,
-                size.height, arguments.threads, arguments.tolerance);
+                size.height, arguments.threads, arguments.tolerance, reference_brdf_name(arguments.brdf));
     std::fflush(stdout);
 
     ReferenceRenderOptions options;
     options.thread_count = arguments.threads;
+    options.brdf = arguments.brdf;
     options.quadrature.relative_tolerance = arguments.tolerance;
     if (!arguments.quiet) options.progress = RenderProgressPrinter(stderr, "reference");
     const auto start = std::chrono::steady_clock::now();
@@ -160,7 +170,7 @@ int main(int argc, char** argv) {
     if (arguments.check_pixels > 0) {
       const auto check_start = std::chrono::steady_clock::now();
       const FinerQuadratureCheck check = check_against_finer_quadrature(
-          scene, gbuffer, render, arguments.check_pixels, finer_quadrature_options(), arguments.threads);
+          scene, gbuffer, render, arguments.check_pixels, finer_quadrature_options(), arguments.threads, arguments.brdf);
       std::printf("finer quadrature on %d pixels (%.2f s): max difference %.3g absolute, %.3g relative, %.3g of the "
                   "error estimates; %d pixel(s) outside their estimates\n",
                   check.pixels_checked,

@@ -17,6 +17,11 @@ void require_unit_interval(float value, const char* what) {
 
 }  // namespace
 
+int phong_integer_exponent(const Material& material) {
+  const float n = std::min(material.phong_exponent, static_cast<float>(kMaxRenderedPhongExponent));
+  return static_cast<int>(std::lround(std::max(n, 0.0f)));
+}
+
 float default_phong_exponent(float ggx_alpha) {
   const float alpha = std::max(ggx_alpha, kMinimumAlphaForPhong);
   return 2.0f / (alpha * alpha) - 2.0f;

@@ -42,6 +42,13 @@ struct Material {
 // The Phong exponent of the default mapping for a GGX width alpha: 2 / alpha^2 - 2.
 float default_phong_exponent(float ggx_alpha);
 
+// The largest Phong exponent the renderers use (Arvo's moments are accurate to it: arvo_phong.h).
+inline constexpr int kMaxRenderedPhongExponent = 10000;
+// The integer exponent the `arvo` method and the Phong reference use for a material (Arvo's
+// moments need an integer n): phong_exponent rounded to the nearest integer, at most
+// kMaxRenderedPhongExponent.
+int phong_integer_exponent(const Material& material);
+
 // A material from glTF metallic-roughness factors; throws shclip::InvalidInput naming the bad
 // value if a factor is outside [0, 1] or non-finite, or the Phong exponent is negative or non-finite.
 Material make_metallic_roughness_material(std::string name, glm::vec3 base_color, float metallic,
