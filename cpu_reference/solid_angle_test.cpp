@@ -94,6 +94,27 @@ TEST(SolidAngle, ExactHemisphereWithEveryVertexOnOneGreatCircle) {
   }
 }
 
+TEST(SolidAngle, TriangleWithAnEdgeOfNearlyPiKeepsItsDigitsInFloat) {
+  // a and b 1e-5 (1e-3, 1e-4) rad short of antipodal, not of unit length, exactly representable in
+  // float: Van Oosterom-Strackee's denominator cancels to ~gap there (float lost 4e-3 sr at 1e-5);
+  // the Girard form with wide cross products keeps ~1e-7.
+  for (double gap : {1e-3, 1e-4, 1e-5}) {
+    const float t = static_cast<float>(std::tan(gap / 2));
+    const std::vector<Vector3<float>> vf = {{0.0f, 0.5f, 0.85f}, {-0.5f, 0.5f * t, 0.0f}, {0.5f, 0.5f * t, 0.0f}};
+    std::vector<V> v;
+    for (const auto& x : vf) v.push_back(V(x));
+    const double expected = gauss_bonnet_area(v);
+    EXPECT_NEAR(polygon_solid_angle(make_spherical_polygon<double>(v)), expected, 1e-13) << gap;
+    EXPECT_NEAR(polygon_solid_angle(make_spherical_polygon<float>(vf)), expected, 1e-6) << gap;
+    // Every starting vertex (the fan's apex) and the reversed orientation.
+    for (int start = 1; start < 3; ++start) {
+      const std::vector<Vector3<float>> rotated = {vf[start], vf[(start + 1) % 3], vf[(start + 2) % 3]};
+      EXPECT_NEAR(polygon_solid_angle(make_spherical_polygon<float>(rotated)), expected, 1e-6) << gap << " " << start;
+    }
+    EXPECT_NEAR(polygon_solid_angle(reversed(make_spherical_polygon<float>(vf))), -expected, 1e-6) << gap;
+  }
+}
+
 TEST(SolidAngle, AbovePiInOneHemisphere) {
   std::vector<V> square;
   for (int i = 0; i < 4; ++i) square.push_back(from_polar(1.5, -2 * kPi * i / 4));

@@ -34,3 +34,4 @@ add_subdirectory(image)
 add_subdirectory(raycast)
 add_subdirectory(brdf_sh)
 add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU
+add_subdirectory(monte_carlo)  # the `mc` method: the Monte Carlo estimator as GLSL, tested as C++

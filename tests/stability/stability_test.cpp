@@ -1,8 +1,9 @@
 // The numerical stability suite (issue 4): every named hard case (cpu_reference/testing/
 // stability_cases.h) recomputed against the ground truth with every CPU integrator and the GLSL
-// library compiled as C++, and the issue's targets asserted. Registered twice with ctest: the
-// tests below but KnownGap.* (label stability), and KnownGap.* alone (label known-gap: the
-// targets not met yet, each asserting the figure actually reached).
+// library compiled as C++, and the issue's targets asserted on every case (label stability). The
+// last known gaps (exact hemispheres; a triangle edge of pi - 1e-5 rad in float) were closed in
+// polygon_solid_angle; a target missed again must be fixed or listed here as a known gap with its
+// own test (label known-gap) asserting the figure reached.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,34 +27,6 @@
 namespace shclip::testing {
 namespace {
 
-// A target not met yet: the case, the integrator, the order range and the figure reached (its
-// measured value, rounded up to two digits). Asserted by KnownGap.*, excluded from Stability.*.
-struct KnownGap {
-  std::string case_name, integrator, precision;
-  int max_order;
-  double reached;
-  const char* target;
-};
-// The gap below is in polygon_solid_angle (solid_angle.cpp, and its GLSL port), which the boundary
-// routes take Omega from: in a triangle with an edge of pi - 1e-5 rad the fan triangle's
-// determinant and denominator both cancel (b ~ -c), so in float Omega loses most of its digits.
-// (The exact hemisphere, vertices on one great circle, was a gap too until polygon_solid_angle took
-// the fan's apex from the vector area for polygons in no open hemisphere; its cases now meet the
-// targets in Stability.*.)
-constexpr const char* kLegendreDoubleTarget = "Legendre double <= 1e-10 for N <= 30";
-constexpr const char* kLegendreFloatTarget = "Legendre float <= 1e-4 for N <= 16";
-const std::vector<KnownGap>& known_gaps() {
-  static const std::vector<KnownGap> gaps = {
-      {"edge_pi_minus_1e-5", "legendre", "float", 16, 6.0e-4, kLegendreFloatTarget},
-      {"edge_pi_minus_1e-5", kGlslAsCppLegendreName, "float", 16, 6.0e-4, kLegendreFloatTarget},
-  };
-  return gaps;
-}
-bool is_known_gap(const std::string& case_name, const std::string& integrator, const std::string& precision) {
-  for (const KnownGap& gap : known_gaps())
-    if (gap.case_name == case_name && gap.integrator == integrator && gap.precision == precision) return true;
-  return false;
-}
 
 std::vector<StabilityIntegrator> all_integrators() {
   std::vector<StabilityIntegrator> integrators = cpu_stability_integrators();
@@ -164,7 +137,7 @@ TEST(Stability, NoIntegratorGivesNanOrInfOrRejectsAValidCase) {
       }
 }
 
-TEST(Stability, TargetsAreMetOutsideTheKnownGaps) {
+TEST(Stability, TargetsAreMetOnEveryCase) {
   const StabilitySuite& s = suite();
   const auto targets = stability_targets(glsl_as_cpp_available() ? kGlslAsCppLegendreName : "");
   for (const StabilityTarget& target : targets) {
@@ -172,39 +145,11 @@ TEST(Stability, TargetsAreMetOutsideTheKnownGaps) {
     ASSERT_GE(index, 0) << target.integrator;
     for (const StabilityCaseResult& r : s.results) {
       const StabilityCase& c = *r.stability_case;
-      if (is_known_gap(c.name, target.integrator, target.precision)) continue;
       const auto& series = r.measurements[index];
       ASSERT_FALSE(series.empty()) << c.name;
       EXPECT_LE(max_error_up_to(series, target.max_order), target.bound(c))
           << target.description << ": " << target.integrator << " " << target.precision << " on " << c.name;
     }
-  }
-}
-
-// Only the cases of the known gaps (the known-gap ctest runs alone).
-const StabilitySuite& known_gap_suite() {
-  static const StabilitySuite instance = [] {
-    StabilitySuiteOptions options;
-    options.case_filter = [](const StabilityCase& c) {
-      for (const KnownGap& gap : known_gaps())
-        if (gap.case_name == c.name) return true;
-      return false;
-    };
-    return run_stability_suite(stability_cases(), all_integrators(), options);
-  }();
-  return instance;
-}
-
-TEST(KnownGap, FiguresReached) {
-  const StabilitySuite& s = known_gap_suite();
-  for (const KnownGap& gap : known_gaps()) {
-    if (gap.integrator == kGlslAsCppLegendreName && !glsl_as_cpp_available()) continue;  // not built here
-    const int index = s.index_of(gap.integrator, gap.precision);
-    ASSERT_GE(index, 0) << gap.integrator;
-    const double reached = max_error_up_to(result_of(s, gap.case_name).measurements[index], gap.max_order);
-    std::printf("known gap: %s %s on %s, N <= %d: %.2g (target: %s)\n", gap.integrator.c_str(), gap.precision.c_str(),
-                gap.case_name.c_str(), gap.max_order, reached, gap.target);
-    EXPECT_LE(reached, gap.reached) << gap.case_name << " (target: " << gap.target << ")";
   }
 }
 

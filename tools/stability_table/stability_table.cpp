@@ -98,18 +98,18 @@ std::string markdown(const StabilitySuite& suite, const std::vector<StabilityTar
          "down to 0.01) are not in this suite yet: each is one more StabilityIntegrator (stability_cases.h).\n\n";
 
   // Targets.
-  out << "## Targets\n\n| target | integrator | result | cases above the target (known gaps) | worst case | its error |\n"
+  out << "## Targets\n\n| target | integrator | result | cases above the target | worst case | its error |\n"
          "|---|---|---|---|---|---|\n";
   for (const TargetOutcome& o : evaluate_targets(suite, targets))
     out << "| " << o.target->description << " | " << o.target->integrator << " " << o.target->precision << " | "
         << (o.met ? "met" : "**not met**") << " | " << (o.failing_cases.empty() ? "none" : o.failing_cases) << " | "
         << o.worst_case << " | " << format_error(o.worst_error) << " |\n";
-  out << "\nThe known gap is in `polygon_solid_angle` (solid_angle.cpp and its GLSL port), which every boundary "
-         "route takes Omega from: in a triangle with an edge of pi - 1e-5 rad the Van Oosterom-Strackee determinant "
-         "and denominator of a fan triangle both cancel, which costs float the error shown for edge_pi_minus_1e-5. "
-         "The test labelled `known-gap` asserts the figure reached. (Exact hemispheres, vertices on one great "
-         "circle, were a gap until the fan of a polygon in no open hemisphere took its apex from the polygon's "
-         "vector area instead of v0.)\n";
+  out << "\nThe last gaps were in `polygon_solid_angle` (solid_angle.cpp and its GLSL port), which every boundary "
+         "route takes Omega from: an exact hemisphere (vertices on one great circle) got a fan of degenerate "
+         "triangles (Omega = 0 instead of 2 pi) until a polygon in no open hemisphere took its fan's apex from its "
+         "vector area; a triangle with an edge of pi - 1e-5 rad lost float digits (5.9e-4) in the Van "
+         "Oosterom-Strackee denominator until nearly antipodal vertices went to Girard's excess with accurate cross "
+         "products.\n";
   out << "\nNo NaN or Inf (and no rejection of these valid cases), per integrator, every order:\n\n"
          "| integrator | precision | non-finite or rejected |\n|---|---|---|\n";
   for (size_t i = 0; i < suite.integrators.size(); ++i) {
