@@ -16,10 +16,11 @@ option(SHCLIP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHCLIP_BUILD_TOOLS "Build the shclip CLI and the table generators" ON)
 option(SHCLIP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SHCLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The GPU backends of the CLI (--backend gl|vulkan) and their parity tests. Off by default: on the
-# software rasterizers (llvmpipe, lavapipe) the first dispatch of the query shader spends minutes in
-# LLVM code generation, so they are not usable in CI yet (see the open GLSL issue).
-option(SHCLIP_BUILD_GPU_BACKENDS "Build the OpenGL/Vulkan compute backends and parity tests" OFF)
+# The compute backends of the CLI (--backend gl|vulkan) and their parity tests. Off by default: on
+# the software rasterizers (llvmpipe, lavapipe) the first dispatch of the query shader spends
+# minutes in LLVM code generation, so they are not usable in CI yet (see the open GLSL issue). The
+# renderer (host/render: fragment shaders, which compile in seconds) is built either way.
+option(SHCLIP_BUILD_GPU_BACKENDS "Give the CLI its OpenGL/Vulkan compute backends; build the parity tests" OFF)
 
 if(SHCLIP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -32,7 +33,7 @@ if(SHCLIP_BUILD_TESTS)
 endif()
 add_subdirectory(cpu_reference)
 add_subdirectory(glsl)
-add_subdirectory(host)  # the GPU backends inside it stay behind SHCLIP_BUILD_GPU_BACKENDS
+add_subdirectory(host)  # the CLI's compute backends stay behind SHCLIP_BUILD_GPU_BACKENDS
 
 if(SHCLIP_BUILD_TOOLS)
   add_subdirectory(tools)

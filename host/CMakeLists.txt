@@ -1,8 +1,8 @@
-# Host-side code that drives the GLSL library on a GPU (or a software driver): the OpenGL and
-# Vulkan compute contexts used by `shclip integrate --backend gl|vulkan` and the parity tests.
-if(SHCLIP_BUILD_GPU_BACKENDS)
-  add_subdirectory(gpu_compute)
-endif()
+# Host-side code that drives the GLSL library on a GPU (or a software driver): the headless OpenGL
+# context (EGL) the renderer draws with, and the OpenGL and Vulkan compute backends that
+# `shclip integrate --backend gl|vulkan` and the parity tests use (those two behind
+# SHCLIP_BUILD_GPU_BACKENDS). Skips itself when EGL, Vulkan or glslang are missing.
+add_subdirectory(gpu_compute)
 # The deferred-shading host's shared layer: glTF scenes with polygon lights, image files, the CPU
 # ray caster for the reference G-buffer. Each folder skips itself (STATUS message) when a package
 # it needs is missing.
@@ -34,4 +34,5 @@ add_subdirectory(image)
 add_subdirectory(raycast)
 add_subdirectory(brdf_sh)
 add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU
+add_subdirectory(render)  # shclip-render: the OpenGL deferred renderer and its methods (needs the GPU backends)
 add_subdirectory(monte_carlo)  # the `mc` method: the Monte Carlo estimator as GLSL, tested as C++

@@ -165,8 +165,8 @@ float shclip_arvo_power_step_down(float value, float base, int exponent, int nor
 #endif
 
 // Downwards, for an edge whose peak p is at an end, below the great circle's peak c (Miller's
-// backward recurrence in Ê_j = E_j / p^j, started from 0 at J = n + 2 + ln(eps) / ln(p / c)):
-//   Ê_j = ((j+2) Ê_{j+2} - ((a/p)^{j+1} b + (t(x)/p)^{j+1} s) / p) / ((j+1) c^2 / p^2).
+// backward recurrence in Ehat_j = E_j / p^j, started from 0 at J = n + 2 + ln(eps) / ln(p / c)):
+//   Ehat_j = ((j+2) Ehat_{j+2} - ((a/p)^{j+1} b + (t(x)/p)^{j+1} s) / p) / ((j+1) c^2 / p^2).
 // The sums are of E_j for j > n (the tail series), by Horner's rule in p^2 on the way down.
 #ifndef SHCLIP_ARVO_DOWNWARD_EDGE_SUMS
 #define SHCLIP_ARVO_DOWNWARD_EDGE_SUMS
@@ -182,7 +182,7 @@ ShclipArvoEdgeSums shclip_arvo_downward_edge_sums(ShclipArvoEdge edge, int n) {
   int end_normal_from = shclip_arvo_power_normal_from(end_base, top + 1);
   float start_power = shclip_arvo_power_first(start_base, top + 1, start_normal_from);
   float end_power = shclip_arvo_power_first(end_base, top + 1, end_normal_from);
-  float even_after = 0.0, odd_after = 0.0;  // Ê_{j+2} by parity
+  float even_after = 0.0, odd_after = 0.0;  // Ehat_{j+2} by parity
   float even_tail = 0.0, odd_tail = 0.0;
   float value = 0.0;
   for (int j = top; j >= n; --j) {

@@ -147,10 +147,10 @@ void shclip_brdf_sh_coefficients(float roughness, float cos_theta_view, int orde
   for (int band = 0; band < bands; ++band) {
     for (int m = -band; m <= band; ++m) {
       int index = band * (band + 1) + m;
-      int packed = band * (band + 1) / 2 + (m < 0 ? -m : m);
+      int packed_index = band * (band + 1) / 2 + (m < 0 ? -m : m);
       float keep = m < 0 ? 0.0 : 1.0;
-      f0_part[index] = keep * shclip_brdf_sh_table_interpolate(footprint, packed);
-      constant_part[index] = keep * shclip_brdf_sh_table_interpolate(footprint, packed + SHCLIP_BRDF_SH_TABLE_PACKED_COUNT);
+      f0_part[index] = keep * shclip_brdf_sh_table_interpolate(footprint, packed_index);
+      constant_part[index] = keep * shclip_brdf_sh_table_interpolate(footprint, packed_index + SHCLIP_BRDF_SH_TABLE_PACKED_COUNT);
       diffuse_part[index] = m == 0 ? footprint.diffuse_weight * SHCLIP_BRDF_SH_TABLE_FETCH(band) : 0.0;
     }
   }

@@ -54,7 +54,38 @@ namespace shclip::gpu {
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                          \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                    \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                    \
-  X(PFNGLUNIFORM1IPROC, Uniform1i)
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                                      \
+  /* added for the deferred renderer (host/render) */                   \
+  X(PFNGLUNIFORM1FPROC, Uniform1f)                                      \
+  X(PFNGLUNIFORM3FPROC, Uniform3f)                                      \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                        \
+  X(PFNGLGENTEXTURESPROC, GenTextures)                                  \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                            \
+  X(PFNGLBINDTEXTUREPROC, BindTexture)                                  \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                              \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                    \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                              \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                \
+  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                                  \
+  X(PFNGLREADBUFFERPROC, ReadBuffer)                                    \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                                    \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)                                  \
+  X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                              \
+  X(PFNGLENABLEPROC, Enable)                                            \
+  X(PFNGLDISABLEPROC, Disable)                                          \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                      \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                      \
+  X(PFNGLCULLFACEPROC, CullFace)                                        \
+  X(PFNGLFRONTFACEPROC, FrontFace)                                      \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                  \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)          \
+  X(PFNGLDRAWELEMENTSPROC, DrawElements)                                \
+  X(PFNGLGENQUERIESPROC, GenQueries)                                    \
+  X(PFNGLDELETEQUERIESPROC, DeleteQueries)                              \
+  X(PFNGLBEGINQUERYPROC, BeginQuery)                                    \
+  X(PFNGLENDQUERYPROC, EndQuery)                                        \
+  X(PFNGLQUERYCOUNTERPROC, QueryCounter)                                \
+  X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
 
 struct GlFunctions {
 #define SHCLIP_GL_DECLARE(type, name) type name = nullptr;

@@ -47,12 +47,6 @@ const StabilitySuite& suite() {
   return instance;
 }
 
-const StabilityCaseResult& result_of(const StabilitySuite& s, const std::string& name) {
-  for (const StabilityCaseResult& r : s.results)
-    if (r.stability_case->name == name) return r;
-  throw std::out_of_range("no case " + name);
-}
-
 bool is_float_exact(const Vector3<double>& v) { return Vector3<double>(Vector3<float>(v)) == v; }
 
 TEST(Stability, CasesCoverTheIssuesList) {

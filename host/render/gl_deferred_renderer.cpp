@@ -1,0 +1,472 @@
+#include "gl_deferred_renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+
+#include "brdf_sh_table.h"
+#include "gpu_compute.h"
+#include "light_polygon_triangulation.h"
+#include "shclip/errors.h"
+#include "shclip/ltc.h"
+
+#ifndef SHCLIP_ASSETS_DIRECTORY
+#error "SHCLIP_ASSETS_DIRECTORY must name the repository's assets/ folder"
+#endif
+
+// The shaders of host/render/shaders/, includes resolved at build time (CMakeLists.txt).
+namespace shclip::gpu {
+extern const char kRenderGbufferVertexSource[];
+extern const char kRenderGbufferFragmentSource[];
+extern const char kRenderFullScreenTriangleSource[];
+extern const char kRenderLightingFragmentSource[];
+}  // namespace shclip::gpu
+
+namespace shclip::host {
+namespace {
+
+constexpr int kGbufferTargetCount = 4;
+
+// std430 `struct RenderLight` of shaders/lighting.frag.
+struct alignas(16) PackedLight {
+  float vertices[8][4];
+  float radiance[4];
+  std::int32_t vertex_count;
+  std::int32_t two_sided;
+  std::int32_t padding[2];
+};
+static_assert(sizeof(PackedLight) == 160, "std430 RenderLight is 160 bytes");
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+std::string float_literal(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  std::string text = buffer;
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+}  // namespace
+
+double GlRenderResult::median_frame_milliseconds() const {
+  std::vector<double> values;
+  for (const GlFrameTimes& frame : frames) values.push_back(frame.frame_milliseconds);
+  return median(values);
+}
+double GlRenderResult::median_lighting_milliseconds() const {
+  std::vector<double> values;
+  for (const GlFrameTimes& frame : frames) values.push_back(frame.lighting_milliseconds);
+  return median(values);
+}
+double GlRenderResult::median_wall_milliseconds() const {
+  std::vector<double> values;
+  for (const GlFrameTimes& frame : frames) values.push_back(frame.wall_milliseconds);
+  return median(values);
+}
+
+GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height,
+                                       const GlDeferredRendererOptions& options)
+    : scene_(scene), width_(width), height_(height) {
+  if (width <= 0 || height <= 0)
+    throw InvalidInput("render size " + std::to_string(width) + " x " + std::to_string(height) +
+                       " (both must be positive)");
+  std::string error;
+  context_ = gpu::GlContext::create(error);
+  if (!context_) throw std::runtime_error("no OpenGL 4.5 context: " + error);
+  const gpu::GlFunctions& gl = context_->gl();
+
+  // The tables first: a missing file fails before any GL work.
+  const std::string assets = SHCLIP_ASSETS_DIRECTORY;
+  const BrdfShTable brdf_table = BrdfShTable::load(
+      options.brdf_sh_table_path.empty() ? assets + "/brdf_sh/ggx_sh_table.bin" : options.brdf_sh_table_path);
+  const LtcTable ltc_table =
+      load_ltc_table(options.ltc_table_path.empty() ? assets + "/ltc/ggx_ltc_64x64.csv" : options.ltc_table_path);
+  // brdf_sh_table.glsl's grid macros, from the file's header.
+  const BrdfShGrid& grid = brdf_table.grid();
+  brdf_sh_defines_ = "#define SHCLIP_BRDF_SH_TABLE_ROUGHNESS_COUNT " + std::to_string(grid.roughness_count) + "\n" +
+                     "#define SHCLIP_BRDF_SH_TABLE_VIEW_COUNT " + std::to_string(grid.view_count) + "\n" +
+                     "#define SHCLIP_BRDF_SH_TABLE_ORDER " + std::to_string(brdf_table.order()) + "\n" +
+                     "#define SHCLIP_BRDF_SH_TABLE_MINIMUM_ROUGHNESS " + float_literal(grid.minimum_roughness) + "\n" +
+                     "#define SHCLIP_BRDF_SH_TABLE_MINIMUM_COS_THETA_VIEW " +
+                     float_literal(grid.minimum_cos_theta_view) + "\n";
+  brdf_sh_order_ = brdf_table.order();
+
+  // Meshes: interleaved position + normal, 32-bit indices.
+  const auto upload_mesh = [&](const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
+                               int material_index) {
+    MeshBuffers mesh;
+    gl.GenVertexArrays(1, &mesh.vertex_array);
+    gl.GenBuffers(1, &mesh.vertex_buffer);
+    gl.GenBuffers(1, &mesh.index_buffer);
+    gl.BindVertexArray(mesh.vertex_array);
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+                  GL_STATIC_DRAW);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.index_buffer);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                  indices.data(), GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    gl.BindVertexArray(0);
+    mesh.index_count = static_cast<int>(indices.size());
+    mesh.material_index = material_index;
+    return mesh;
+  };
+  for (const TriangleMesh& mesh : scene.meshes) {
+    std::vector<float> vertices;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
+      vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    std::vector<std::uint32_t> indices;
+    for (const glm::uvec3& triangle : mesh.triangles) indices.insert(indices.end(), {triangle.x, triangle.y, triangle.z});
+    meshes_.push_back(upload_mesh(vertices, indices, mesh.material_index));
+  }
+  std::vector<PackedLight> packed_lights;
+  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+    const PolygonLight& light = scene.lights[l];
+    std::vector<float> vertices;
+    for (const glm::dvec3& v : light.vertices) {
+      const glm::dvec3 n = light.front_normal;
+      vertices.insert(vertices.end(), {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
+                                       static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
+    }
+    std::vector<std::uint32_t> indices;
+    for (const std::array<int, 3>& triangle : triangulate_polygon_light(light))
+      for (int corner : triangle) indices.push_back(static_cast<std::uint32_t>(corner));
+    lights_.push_back(upload_mesh(vertices, indices, static_cast<int>(l)));
+
+    PackedLight packed{};
+    for (std::size_t k = 0; k < light.vertices.size() && k < 8; ++k)
+      for (int c = 0; c < 3; ++c) packed.vertices[k][c] = static_cast<float>(light.vertices[k][c]);
+    for (int c = 0; c < 3; ++c) packed.radiance[c] = static_cast<float>(light.radiance[c]);
+    packed.vertex_count = static_cast<std::int32_t>(light.vertices.size());
+    packed.two_sided = light.two_sided ? 1 : 0;
+    packed_lights.push_back(packed);
+  }
+  if (packed_lights.empty()) packed_lights.push_back(PackedLight{});  // a buffer needs a size; light_count is 0
+  gl.GenBuffers(1, &light_buffer_);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, light_buffer_);
+  gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedLight)),
+                packed_lights.data(), GL_STATIC_DRAW);
+  const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
+  gl.GenBuffers(1, &brdf_sh_buffer_);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, brdf_sh_buffer_);
+  gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(brdf_values.size() * sizeof(float)),
+                brdf_values.data(), GL_STATIC_DRAW);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+
+  // The LTC table as two 64 x 64 RGBA32F textures, texel (x = roughness index, y = view index)
+  // (glsl/shclip/ltc.glsl), bilinear, clamped.
+  std::vector<float> matrix_texels(kLtcTableSize * kLtcTableSize * 4, 0.0f);
+  std::vector<float> albedo_texels(kLtcTableSize * kLtcTableSize * 4, 0.0f);
+  for (const LtcTableCell& cell : ltc_table.cells()) {
+    const std::size_t texel = static_cast<std::size_t>(cell.view_index * kLtcTableSize + cell.roughness_index) * 4;
+    const LtcCoefficients<double>& c = cell.coefficients;
+    const float matrix[4] = {static_cast<float>(c.m00), static_cast<float>(c.m02), static_cast<float>(c.m11),
+                             static_cast<float>(c.m20)};
+    std::copy(matrix, matrix + 4, matrix_texels.begin() + static_cast<std::ptrdiff_t>(texel));
+    albedo_texels[texel] = static_cast<float>(c.magnitude);
+    albedo_texels[texel + 1] = static_cast<float>(c.fresnel);
+  }
+  gl.GenTextures(2, ltc_textures_);
+  const std::vector<float>* ltc_data[2] = {&matrix_texels, &albedo_texels};
+  for (int t = 0; t < 2; ++t) {
+    gl.BindTexture(GL_TEXTURE_2D, ltc_textures_[t]);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kLtcTableSize, kLtcTableSize, 0, GL_RGBA, GL_FLOAT,
+                  ltc_data[t]->data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+
+  // Render targets: nearest filtering (texelFetch; no mipmaps, so the textures are complete).
+  const auto make_target = [&](unsigned& texture, GLenum internal_format, GLenum format) {
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_2D, texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width_, height_, 0, format, GL_FLOAT,
+                  nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  };
+  for (unsigned& texture : gbuffer_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
+  make_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
+  make_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+
+  gl.GenFramebuffers(1, &gbuffer_framebuffer_);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer_framebuffer_);
+  GLenum draw_buffers[kGbufferTargetCount];
+  for (int i = 0; i < kGbufferTargetCount; ++i) {
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, gbuffer_textures_[i], 0);
+    draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_texture_, 0);
+  gl.DrawBuffers(kGbufferTargetCount, draw_buffers);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("the OpenGL G-buffer framebuffer is incomplete");
+  gl.GenFramebuffers(1, &lighting_framebuffer_);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, lighting_framebuffer_);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, radiance_texture_, 0);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("the OpenGL lighting framebuffer is incomplete");
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+
+  gl.GenVertexArrays(1, &empty_vertex_array_);
+  gl.GenQueries(3, queries_);
+  gbuffer_program_ = context_->build_program(
+      {{GL_VERTEX_SHADER, gpu::kRenderGbufferVertexSource}, {GL_FRAGMENT_SHADER, gpu::kRenderGbufferFragmentSource}},
+      error);
+  if (!gbuffer_program_) throw std::runtime_error("the G-buffer shaders: " + error);
+  context_->check_error("setting up the OpenGL deferred renderer");
+}
+
+GlDeferredRenderer::~GlDeferredRenderer() {
+  if (!context_) return;
+  const gpu::GlFunctions& gl = context_->gl();
+  context_->make_current();
+  for (const std::vector<MeshBuffers>* list : {&meshes_, &lights_})
+    for (const MeshBuffers& mesh : *list) {
+      gl.DeleteVertexArrays(1, &mesh.vertex_array);
+      gl.DeleteBuffers(1, &mesh.vertex_buffer);
+      gl.DeleteBuffers(1, &mesh.index_buffer);
+    }
+  for (const auto& [key, program] : lighting_programs_) gl.DeleteProgram(program);
+  if (gbuffer_program_) gl.DeleteProgram(gbuffer_program_);
+  if (gbuffer_framebuffer_) gl.DeleteFramebuffers(1, &gbuffer_framebuffer_);
+  if (lighting_framebuffer_) gl.DeleteFramebuffers(1, &lighting_framebuffer_);
+  gl.DeleteTextures(kGbufferTargetCount, gbuffer_textures_);
+  gl.DeleteTextures(1, &depth_texture_);
+  gl.DeleteTextures(1, &radiance_texture_);
+  gl.DeleteTextures(2, ltc_textures_);
+  if (light_buffer_) gl.DeleteBuffers(1, &light_buffer_);
+  if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
+  if (empty_vertex_array_) gl.DeleteVertexArrays(1, &empty_vertex_array_);
+  if (queries_[0]) gl.DeleteQueries(3, queries_);
+}
+
+const std::string& GlDeferredRenderer::device_description() const { return context_->description(); }
+
+unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, double& compile_seconds) {
+  if (!shading_method_uses_order(method)) order = 0;  // one variant, whatever the order
+  const auto key = std::make_pair(method, order);
+  if (const auto found = lighting_programs_.find(key); found != lighting_programs_.end()) return found->second;
+  std::string defines;
+  switch (method) {
+    case ShadingMethod::sh:
+    case ShadingMethod::sh_legendre:
+      defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" +
+                (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
+                brdf_sh_defines_;
+      break;
+    case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
+    case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  const unsigned program = context_->build_program(
+      {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
+       {GL_FRAGMENT_SHADER, gpu::insert_after_version(gpu::kRenderLightingFragmentSource, defines)}},
+      error);
+  if (!program)
+    throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +
+                             (order ? ", order " + std::to_string(order) : std::string()) + "): " + error);
+  compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  lighting_programs_.emplace(key, program);
+  return program;
+}
+
+void GlDeferredRenderer::draw_gbuffer() {
+  const gpu::GlFunctions& gl = context_->gl();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, gbuffer_framebuffer_);
+  gl.Viewport(0, 0, width_, height_);
+  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f}, far_depth = 1.0f;
+  for (int i = 0; i < kGbufferTargetCount; ++i) gl.ClearBufferfv(GL_COLOR, i, zero);
+  gl.DepthMask(GL_TRUE);
+  gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);  // a light exactly at a surface's depth stays hidden (emitter_visibility.h: nearer)
+  gl.FrontFace(GL_CCW);   // glTF front faces (and lights' fronts) are counter-clockwise
+  gl.CullFace(GL_BACK);
+  gl.UseProgram(gbuffer_program_);
+  const double aspect = static_cast<double>(width_) / height_;
+  const glm::mat4 view_projection =
+      glm::mat4(scene_.camera.opengl_projection_matrix(aspect) * scene_.camera.view_matrix());
+  gl.UniformMatrix4fv(gl.GetUniformLocation(gbuffer_program_, "view_projection"), 1, GL_FALSE, &view_projection[0][0]);
+  const GLint kind = gl.GetUniformLocation(gbuffer_program_, "pixel_kind");
+  const GLint material_index = gl.GetUniformLocation(gbuffer_program_, "material_index");
+  const GLint double_sided = gl.GetUniformLocation(gbuffer_program_, "double_sided");
+  const GLint diffuse = gl.GetUniformLocation(gbuffer_program_, "diffuse_color");
+  const GLint roughness = gl.GetUniformLocation(gbuffer_program_, "roughness");
+  const GLint specular = gl.GetUniformLocation(gbuffer_program_, "specular_f0");
+  const GLint exponent = gl.GetUniformLocation(gbuffer_program_, "phong_exponent");
+  const auto draw = [&](const MeshBuffers& mesh, bool cull) {
+    if (cull) gl.Enable(GL_CULL_FACE);
+    else gl.Disable(GL_CULL_FACE);
+    gl.BindVertexArray(mesh.vertex_array);
+    gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  };
+  gl.Uniform1i(kind, static_cast<GLint>(GpuPixelKind::surface));
+  for (const MeshBuffers& mesh : meshes_) {
+    const Material& material = scene_.materials.at(static_cast<std::size_t>(mesh.material_index));
+    gl.Uniform1i(material_index, mesh.material_index);
+    gl.Uniform1i(double_sided, material.double_sided ? 1 : 0);
+    gl.Uniform3f(diffuse, material.diffuse_color.x, material.diffuse_color.y, material.diffuse_color.z);
+    gl.Uniform1f(roughness, material.roughness);
+    gl.Uniform3f(specular, material.specular_f0.x, material.specular_f0.y, material.specular_f0.z);
+    gl.Uniform1f(exponent, static_cast<float>(phong_integer_exponent(material)));  // as the Phong reference
+    draw(mesh, !material.double_sided);
+  }
+  gl.Uniform1i(kind, static_cast<GLint>(GpuPixelKind::emitter));
+  gl.Uniform1i(double_sided, 0);
+  gl.Uniform1f(roughness, 0.0f);
+  gl.Uniform3f(specular, 0.0f, 0.0f, 0.0f);
+  gl.Uniform1f(exponent, 0.0f);
+  for (const MeshBuffers& mesh : lights_) {
+    const PolygonLight& light = scene_.lights[static_cast<std::size_t>(mesh.material_index)];
+    gl.Uniform1i(material_index, -1);
+    // The radiance, rounded to float exactly as the reference rounds it.
+    gl.Uniform3f(diffuse, static_cast<float>(light.radiance.x), static_cast<float>(light.radiance.y),
+                 static_cast<float>(light.radiance.z));
+    draw(mesh, !light.two_sided);
+  }
+  gl.BindVertexArray(0);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+void GlDeferredRenderer::draw_lighting(unsigned program) {
+  const gpu::GlFunctions& gl = context_->gl();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, lighting_framebuffer_);
+  gl.Viewport(0, 0, width_, height_);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.UseProgram(program);
+  gl.Uniform1i(gl.GetUniformLocation(program, "light_count"), static_cast<GLint>(scene_.lights.size()));
+  const glm::dvec3 eye = scene_.camera.position();
+  gl.Uniform3f(gl.GetUniformLocation(program, "camera_position"), static_cast<float>(eye.x), static_cast<float>(eye.y),
+               static_cast<float>(eye.z));
+  for (int i = 0; i < kGbufferTargetCount; ++i) {
+    gl.ActiveTexture(GL_TEXTURE0 + i);
+    gl.BindTexture(GL_TEXTURE_2D, gbuffer_textures_[i]);
+  }
+  for (int t = 0; t < 2; ++t) {
+    gl.ActiveTexture(GL_TEXTURE4 + t);
+    gl.BindTexture(GL_TEXTURE_2D, ltc_textures_[t]);
+  }
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
+  gl.BindVertexArray(empty_vertex_array_);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.BindVertexArray(0);
+}
+
+namespace {
+// Reads a width x height RGBA float attachment of the bound read framebuffer, rows flipped so
+// that row 0 is the top (OpenGL's row 0 is the bottom: host/scene/camera.h).
+std::vector<float> read_rgba_rows_top_down(const gpu::GlFunctions& gl, GLenum attachment, int width, int height) {
+  std::vector<float> bottom_up(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  gl.ReadBuffer(attachment);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, bottom_up.data());
+  std::vector<float> top_down(bottom_up.size());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(bottom_up.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height - 1 - y) * row),
+                row, top_down.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * row));
+  return top_down;
+}
+}  // namespace
+
+RgbImage GlDeferredRenderer::read_radiance() {
+  const gpu::GlFunctions& gl = context_->gl();
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, lighting_framebuffer_);
+  const std::vector<float> rgba = read_rgba_rows_top_down(gl, GL_COLOR_ATTACHMENT0, width_, height_);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  RgbImage image(width_, height_);
+  for (std::size_t pixel = 0; pixel < rgba.size() / 4; ++pixel)
+    for (int c = 0; c < 3; ++c) image.values[pixel * 3 + static_cast<std::size_t>(c)] = rgba[pixel * 4 + static_cast<std::size_t>(c)];
+  return image;
+}
+
+GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int frames) {
+  if (shading_method_uses_order(method) && (order < kMinimumShOrder || order > std::min(kMaximumShOrder, brdf_sh_order_)))
+    throw InvalidInput("order " + std::to_string(order) + " for " + shading_method_name(method) + " (1 to " +
+                       std::to_string(std::min(kMaximumShOrder, brdf_sh_order_)) + ")");
+  if (frames < 1) throw InvalidInput("frame count " + std::to_string(frames) + " (at least 1)");
+  context_->make_current();
+  const gpu::GlFunctions& gl = context_->gl();
+  GlRenderResult result;
+  const bool new_variant = !lighting_programs_.count({method, shading_method_uses_order(method) ? order : 0});
+  const unsigned program = lighting_program(method, order, result.compile_seconds);
+  if (new_variant) {  // untimed: a driver may finish compiling at the first draw
+    const auto start = std::chrono::steady_clock::now();
+    draw_gbuffer();
+    draw_lighting(program);
+    gl.Finish();
+    result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  for (int frame = 0; frame < frames; ++frame) {
+    const auto start = std::chrono::steady_clock::now();
+    gl.QueryCounter(queries_[0], GL_TIMESTAMP);
+    draw_gbuffer();
+    gl.BeginQuery(GL_TIME_ELAPSED, queries_[2]);
+    draw_lighting(program);
+    gl.EndQuery(GL_TIME_ELAPSED);
+    gl.QueryCounter(queries_[1], GL_TIMESTAMP);
+    gl.Finish();
+    GLuint64 frame_start = 0, frame_end = 0, lighting = 0;
+    gl.GetQueryObjectui64v(queries_[0], GL_QUERY_RESULT, &frame_start);
+    gl.GetQueryObjectui64v(queries_[1], GL_QUERY_RESULT, &frame_end);
+    gl.GetQueryObjectui64v(queries_[2], GL_QUERY_RESULT, &lighting);
+    GlFrameTimes times;
+    times.wall_milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    times.frame_milliseconds = static_cast<double>(frame_end - frame_start) * 1e-6;
+    times.lighting_milliseconds = static_cast<double>(lighting) * 1e-6;
+    result.frames.push_back(times);
+  }
+  result.radiance = read_radiance();
+  context_->check_error("rendering a frame");
+  return result;
+}
+
+GpuGBuffer GlDeferredRenderer::render_gbuffer() {
+  context_->make_current();
+  const gpu::GlFunctions& gl = context_->gl();
+  draw_gbuffer();
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_framebuffer_);
+  const std::vector<float> position = read_rgba_rows_top_down(gl, GL_COLOR_ATTACHMENT0, width_, height_);
+  const std::vector<float> normal = read_rgba_rows_top_down(gl, GL_COLOR_ATTACHMENT1, width_, height_);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  context_->check_error("reading the G-buffer back");
+  GpuGBuffer gbuffer;
+  gbuffer.width = width_;
+  gbuffer.height = height_;
+  const std::size_t pixels = position.size() / 4;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const int kind = static_cast<int>(position[p * 4 + 3] + 0.5f);
+    gbuffer.kind.push_back(static_cast<GpuPixelKind>(std::clamp(kind, 0, 2)));
+    gbuffer.position.emplace_back(position[p * 4], position[p * 4 + 1], position[p * 4 + 2]);
+    gbuffer.normal.emplace_back(normal[p * 4], normal[p * 4 + 1], normal[p * 4 + 2]);
+    gbuffer.material_index.push_back(kind == 1 ? static_cast<int>(normal[p * 4 + 3] + 0.5f) : -1);
+  }
+  return gbuffer;
+}
+
+}  // namespace shclip::host

@@ -1,0 +1,119 @@
+// The OpenGL deferred renderer of shclip-render: a headless OpenGL 4.5 core context (EGL,
+// host/gpu_compute/gl_context.h), the scene's meshes uploaded once, and per frame
+//   1. a G-buffer pass: every mesh rasterised with the camera's OpenGL matrices
+//      (host/scene/camera.h) into four float targets (shaders/gbuffer.frag: world position and
+//      pixel kind, shading normal and material index, diffuse albedo and roughness, F0 and Phong
+//      exponent), the emitter polygons drawn too (ear-clipped, one-sided ones with back-face
+//      culling) so that a pixel seeing a light's lit face carries its radiance;
+//   2. a lighting pass: a full-screen triangle (shaders/lighting.frag) that sums over the lights
+//      (a std430 buffer) with the chosen method, into an RGBA32F target read back as an RgbImage.
+// The G-buffer matches host/raycast/gbuffer.h pixel for pixel: the same matrices, pixel centres
+// at (x + 0.5, y + 0.5), back faces of single-sided materials culled, normals reversed on back
+// faces of double-sided ones, and image row 0 at the top (the GL rows are flipped on readback).
+//
+// Each (method, order) is a compile-time variant of the lighting shader (#defines), compiled on
+// first use and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
+// Times come from GL timer queries (GL_TIME_ELAPSED around the lighting pass, GL_TIMESTAMP
+// counters around the whole frame) and from the CPU clock around each frame (glFinish included).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gl_context.h"
+#include "rgb_image.h"
+#include "scene.h"
+#include "shading_method.h"
+
+namespace shclip::host {
+
+// Orders the SH methods accept: 1 to the BRDF table's order.
+inline constexpr int kMinimumShOrder = 1;
+inline constexpr int kMaximumShOrder = 16;
+
+struct GlDeferredRendererOptions {
+  std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
+  std::string ltc_table_path;      // assets/ltc/ggx_ltc_64x64.csv (empty: the built-in path)
+};
+
+// One pixel of the GPU G-buffer as read back (for tests and debugging).
+enum class GpuPixelKind : int { background = 0, surface = 1, emitter = 2 };
+struct GpuGBuffer {
+  int width = 0, height = 0;
+  std::vector<GpuPixelKind> kind;       // per pixel, index y * width + x, row 0 at the top
+  std::vector<glm::vec3> position;      // world space (surface pixels)
+  std::vector<glm::vec3> normal;        // unit shading normal (surface pixels)
+  std::vector<int> material_index;      // -1 off surfaces
+};
+
+struct GlFrameTimes {
+  double frame_milliseconds = 0;     // GPU: G-buffer + lighting (GL_TIMESTAMP counters)
+  double lighting_milliseconds = 0;  // GPU: the lighting pass (GL_TIME_ELAPSED)
+  double wall_milliseconds = 0;      // CPU clock: draw calls to glFinish
+};
+
+struct GlRenderResult {
+  RgbImage radiance;                // linear RGB, row 0 at the top
+  std::vector<GlFrameTimes> frames;  // one per rendered frame
+  double compile_seconds = 0;       // shader compilation of this call (0 when the variant was cached)
+  // Medians over the frames.
+  double median_frame_milliseconds() const;
+  double median_lighting_milliseconds() const;
+  double median_wall_milliseconds() const;
+};
+
+class GlDeferredRenderer {
+ public:
+  // A renderer of the scene at width x height. Throws std::runtime_error with the EGL or OpenGL
+  // error when no context can be created (no fallback), InvalidInput for a bad size or a light
+  // that cannot be triangulated, and the table loaders' errors for a missing table file.
+  GlDeferredRenderer(const Scene& scene, int width, int height, const GlDeferredRendererOptions& options = {});
+  ~GlDeferredRenderer();
+  GlDeferredRenderer(const GlDeferredRenderer&) = delete;
+  GlDeferredRenderer& operator=(const GlDeferredRenderer&) = delete;
+
+  // "OpenGL <version> on <renderer>".
+  const std::string& device_description() const;
+
+  // Renders `frames` frames (>= 1) with the method; the image is the last one's. The order is
+  // used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and ignored
+  // by the others. A newly compiled variant first draws one untimed frame (a driver may finish
+  // compiling at the first draw).
+  GlRenderResult render(ShadingMethod method, int order, int frames = 1);
+
+  // Runs the G-buffer pass alone and reads it back.
+  GpuGBuffer render_gbuffer();
+
+ private:
+  struct MeshBuffers {
+    unsigned vertex_array = 0, vertex_buffer = 0, index_buffer = 0;
+    int index_count = 0;
+    int material_index = 0;
+  };
+  unsigned lighting_program(ShadingMethod method, int order, double& compile_seconds);
+  void draw_gbuffer();
+  void draw_lighting(unsigned program);
+  RgbImage read_radiance();
+
+  std::unique_ptr<gpu::GlContext> context_;
+  const Scene& scene_;
+  int width_ = 0, height_ = 0;
+  std::vector<MeshBuffers> meshes_;
+  std::vector<MeshBuffers> lights_;  // emitter triangles; material_index = light index
+  unsigned gbuffer_program_ = 0;
+  unsigned gbuffer_framebuffer_ = 0, lighting_framebuffer_ = 0;
+  unsigned gbuffer_textures_[4] = {0, 0, 0, 0};
+  unsigned depth_texture_ = 0, radiance_texture_ = 0;
+  unsigned light_buffer_ = 0, brdf_sh_buffer_ = 0;
+  unsigned ltc_textures_[2] = {0, 0};
+  unsigned empty_vertex_array_ = 0;
+  unsigned queries_[3] = {0, 0, 0};  // frame start, frame end (timestamps), lighting (elapsed)
+  std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
+  std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
+  int brdf_sh_order_ = 0;
+};
+
+}  // namespace shclip::host

@@ -1,0 +1,248 @@
+// shclip-render: renders a glTF scene with polygon lights by one method (the OpenGL deferred
+// renderer's sh, sh-legendre, ltc, arvo, or the CPU reference), compares it with a reference
+// image, or writes an error heat map. The rendering is in the library (gl_deferred_renderer.h,
+// host/reference); this file parses the command line, prints the figures and writes files.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <optional>
+#include <string>
+
+#include "error_heat_map.h"
+#include "gl_deferred_renderer.h"
+#include "gltf_scene_loader.h"
+#include "image_comparison.h"
+#include "image_files.h"
+#include "reference_renderer.h"
+#include "render_progress.h"
+#include "render_size.h"
+#include "shading_method.h"
+#include "shclip/errors.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|reference|diff]\n"
+    "                     [--order N] [--size WxH] [--backend gl] [--frames K] [--reference FILE.exr]\n"
+    "                     [--diff-of METHOD] [--threads N] [--quiet]\n";
+
+constexpr const char* kHelp =
+    "\n"
+    "Renders an unshadowed glTF scene lit by polygon lights (assets/scenes/*.gltf) with a deferred\n"
+    "renderer: a G-buffer pass rasterises the meshes and the emitters, a lighting pass integrates\n"
+    "every light over each pixel's hemisphere.\n"
+    "\n"
+    "  --method M        sh (default): the light projected onto SH by zonal harmonic factorisation\n"
+    "                    (Belcour et al. 2018) times the GGX BRDF's SH table; sh-legendre: the same\n"
+    "                    with the Legendre-recurrence integrator; ltc: linearly transformed cosines\n"
+    "                    (Heitz et al. 2016, the project's fitted table); arvo: Lambert + a normalised\n"
+    "                    Phong lobe in closed form (Arvo 1995; NOTE a Phong BRDF, not the GGX of the\n"
+    "                    others and of the reference); reference: the exact CPU image (adaptive\n"
+    "                    quadrature, progress on stderr); diff: a heat map of |METHOD - reference|\n"
+    "                    (see --diff-of; needs --reference)\n"
+    "  --order N         SH order, 1 to 16 (default 8; orders above 8 compile slowly on llvmpipe);\n"
+    "                    accepted and ignored by ltc, arvo and reference\n"
+    "  --size WxH        image size (default 320x180)\n"
+    "  --backend B       gl (default: OpenGL 4.5 through headless EGL); vulkan is not built yet\n"
+    "  --out FILE        .exr: linear RGB radiance (float); .png: ACES-tone-mapped sRGB (for diff:\n"
+    "                    the heat map, display-referred)\n"
+    "  --frames K        frames to render and time (default 5); the median is printed\n"
+    "  --reference FILE  a reference EXR of the same size (e.g. from --method reference): prints\n"
+    "                    RMSE, relative RMSE and the max error over pixels and channels\n"
+    "  --diff-of METHOD  the method the diff renders (default sh)\n"
+    "  --threads N       CPU threads of the reference method (default 2)\n"
+    "  --quiet           no progress line for the reference\n"
+    "\n"
+    "The diff heat map shows per pixel the largest channel of |METHOD - reference| (linear), from\n"
+    "black (0) to pale yellow (the scale: the image's largest error), with a colour bar and its scale\n"
+    "drawn below the map; the scale is printed too.\n"
+    "\n"
+    "Prints the device, the time per frame (median over --frames: CPU clock with glFinish, and the GL\n"
+    "timer queries of the frame and of the lighting pass). Exit code 0 on success, 1 when the scene\n"
+    "cannot be loaded or rendered or a file cannot be read or written, 2 for bad usage (including an\n"
+    "unsupported backend).\n";
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "shclip-render: %s\n%s", message.c_str(), kUsage);
+  return 2;
+}
+
+struct Arguments {
+  std::string scene, out, reference, method = "sh", diff_of = "sh", backend = "gl", size = "320x180";
+  int order = 8, frames = 5, threads = 2;
+  bool quiet = false;
+};
+
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Parses argv; returns an error message, or "" on success.
+std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--quiet") {
+      arguments.quiet = true;
+      continue;
+    }
+    if (flag.rfind("--", 0) != 0) {
+      if (!arguments.scene.empty()) return "more than one scene given ('" + arguments.scene + "', '" + flag + "')";
+      arguments.scene = flag;
+      continue;
+    }
+    if (flag != "--method" && flag != "--order" && flag != "--size" && flag != "--backend" && flag != "--out" &&
+        flag != "--reference" && flag != "--frames" && flag != "--diff-of" && flag != "--threads")
+      return "unknown option '" + flag + "'";
+    if (i + 1 >= argc) return flag + " needs a value";
+    const std::string value = argv[++i];
+    if (flag == "--method") arguments.method = value;
+    else if (flag == "--size") arguments.size = value;
+    else if (flag == "--backend") arguments.backend = value;
+    else if (flag == "--out") arguments.out = value;
+    else if (flag == "--reference") arguments.reference = value;
+    else if (flag == "--diff-of") arguments.diff_of = value;
+    else {
+      char* end = nullptr;
+      const long number = std::strtol(value.c_str(), &end, 10);
+      const long smallest = 1;
+      const long largest = flag == "--order" ? shclip::host::kMaximumShOrder : flag == "--frames" ? 1000 : 256;
+      if (value.empty() || *end != '\0' || number < smallest || number > largest)
+        return "bad " + flag + " '" + value + "' (an integer " + std::to_string(smallest) + " to " +
+               std::to_string(largest) + ")";
+      (flag == "--order" ? arguments.order : flag == "--frames" ? arguments.frames : arguments.threads) =
+          static_cast<int>(number);
+    }
+  }
+  if (arguments.scene.empty()) return "no scene given";
+  if (arguments.out.empty()) return "--out is required";
+  if (!ends_with(arguments.out, ".exr") && !ends_with(arguments.out, ".png"))
+    return "--out '" + arguments.out + "' must end in .exr or .png";
+  const bool known = arguments.method == "reference" || arguments.method == "diff" ||
+                     shclip::host::parse_shading_method(arguments.method).has_value();
+  if (!known) return "unknown method '" + arguments.method + "' (sh, sh-legendre, ltc, arvo, reference, diff)";
+  if (!shclip::host::parse_shading_method(arguments.diff_of))
+    return "unknown --diff-of method '" + arguments.diff_of + "' (sh, sh-legendre, ltc, arvo)";
+  if (arguments.method == "diff" && arguments.reference.empty()) return "--method diff needs --reference FILE.exr";
+  if (arguments.backend == "vulkan")
+    return "--backend vulkan: the Vulkan backend of shclip-render is not built yet (use --backend gl)";
+  if (arguments.backend != "gl") return "unknown backend '" + arguments.backend + "' (gl)";
+  return "";
+}
+
+void write_image(const std::string& path, const shclip::host::RgbImage& image, bool display_referred) {
+  using namespace shclip::host;
+  if (ends_with(path, ".exr")) {
+    write_exr_image(path, image);
+  } else {
+    ToneMapping tone_mapping;
+    if (display_referred) tone_mapping.curve = ToneCurve::clamp;
+    write_png_image(path, image, tone_mapping);
+  }
+}
+
+void print_comparison(const shclip::host::RgbImage& image, const shclip::host::RgbImage& reference,
+                      const std::string& reference_path) {
+  const shclip::host::ImageDifference difference = shclip::host::compare_images(image, reference);
+  std::printf("against %s: RMSE %.6g (relative %.4g%%), max error %.6g at pixel (%d, %d) channel %d\n",
+              reference_path.c_str(), difference.rmse, 100.0 * difference.relative_rmse, difference.max_abs_error,
+              difference.max_error_x, difference.max_error_y, difference.max_error_channel);
+  std::printf("rmse=%.6g max_error=%.6g relative_rmse=%.6g\n", difference.rmse, difference.max_abs_error,
+              difference.relative_rmse);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace shclip::host;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::printf("%s%s", kUsage, kHelp);
+      return 0;
+    }
+  }
+  Arguments arguments;
+  if (const std::string problem = parse_arguments(argc, argv, arguments); !problem.empty()) return usage_error(problem);
+  RenderSize size;
+  try {
+    size = parse_render_size(arguments.size);
+  } catch (const shclip::InvalidInput& error) {
+    return usage_error(error.what());
+  }
+
+  try {
+    const LoadedScene loaded = load_gltf_scene(arguments.scene);
+    for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    const Scene& scene = loaded.scene;
+    std::printf("%s: %zu triangles, %zu materials, %zu lights; %d x %d\n", arguments.scene.c_str(),
+                scene.triangle_count(), scene.materials.size(), scene.lights.size(), size.width, size.height);
+    std::optional<RgbImage> reference;
+    if (!arguments.reference.empty()) {
+      reference = read_exr_image(arguments.reference);
+      if (reference->width != size.width || reference->height != size.height)
+        throw shclip::InvalidInput("reference " + arguments.reference + " is " + std::to_string(reference->width) +
+                                   " x " + std::to_string(reference->height) + ", the render " +
+                                   std::to_string(size.width) + " x " + std::to_string(size.height));
+    }
+    std::fflush(stdout);
+
+    RgbImage image;
+    if (arguments.method == "reference") {
+      std::printf("device: CPU, %d thread(s) (the exact reference: adaptive quadrature in long double)\n",
+                  arguments.threads);
+      std::fflush(stdout);
+      ReferenceRenderOptions options;
+      options.thread_count = arguments.threads;
+      if (!arguments.quiet) options.progress = RenderProgressPrinter(stderr, "reference");
+      const auto start = std::chrono::steady_clock::now();
+      ReferenceRender render = render_reference(scene, size.width, size.height, options);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf("method reference: %.1f ms per frame (one frame; G-buffer ray casting included), max error "
+                  "estimate %.3g\n",
+                  1e3 * seconds, render.max_error_estimate);
+      image = std::move(render.radiance);
+    } else {
+      const ShadingMethod method =
+          *parse_shading_method(arguments.method == "diff" ? arguments.diff_of : arguments.method);
+      GlDeferredRenderer renderer(scene, size.width, size.height);
+      std::printf("device: %s\n", renderer.device_description().c_str());
+      std::fflush(stdout);
+      const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
+      const std::string order_text =
+          shading_method_uses_order(method) ? ", order " + std::to_string(arguments.order) : std::string();
+      std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, glFinish); "
+                  "GL timer queries: frame %.2f ms, lighting pass %.2f ms\n",
+                  shading_method_name(method), order_text.c_str(), result.compile_seconds, arguments.frames,
+                  result.median_wall_milliseconds(), result.median_frame_milliseconds(),
+                  result.median_lighting_milliseconds());
+      // One machine-readable line (tools/bench, tools/compare_methods): the GL timer query's frame
+      // time, median / min / max over the frames, the compile time and the device.
+      double fastest = result.frames.front().frame_milliseconds, slowest = fastest;
+      for (const GlFrameTimes& frame : result.frames) {
+        fastest = std::min(fastest, frame.frame_milliseconds);
+        slowest = std::max(slowest, frame.frame_milliseconds);
+      }
+      std::printf("frame_ms_median=%.4f frame_ms_min=%.4f frame_ms_max=%.4f compile_s=%.3f device=%s\n",
+                  result.median_frame_milliseconds(), fastest, slowest, result.compile_seconds,
+                  renderer.device_description().c_str());
+      image = result.radiance;
+    }
+
+    if (reference) print_comparison(image, *reference, arguments.reference);
+    if (arguments.method == "diff") {
+      const ErrorHeatMap map = make_error_heat_map(image, *reference);
+      std::printf("heat map of max-channel |%s - reference|: colour bar 0 (black, left) to %s W/(m^2 sr) (pale "
+                  "yellow, right); mean error %.4g\n",
+                  arguments.diff_of.c_str(), heat_map_scale_label(map.scale).c_str(), map.mean_error);
+      write_image(arguments.out, map.image, true);
+    } else {
+      write_image(arguments.out, image, false);
+    }
+    std::printf("wrote %s\n", arguments.out.c_str());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "shclip-render: error: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,138 @@
+// End-to-end tests of shclip-render (SHCLIP_RENDER_PATH): --help, the usage errors and their exit
+// codes, and small renders whose files are read back (on the OpenGL context: they fail, never
+// skip, without one).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "image_files.h"
+
+#ifndef SHCLIP_RENDER_PATH
+#error "SHCLIP_RENDER_PATH must name the shclip-render binary"
+#endif
+
+namespace shclip::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = std::string(SHCLIP_SCENES_DIRECTORY) + "/room_spheres.gltf";
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class RenderTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "shclip_render_tool_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    directory_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  // Runs the tool with the arguments (a shell word list) and captures its output.
+  ToolRun run(const std::string& arguments) const {
+    const fs::path out = directory_ / "stdout.txt", err = directory_ / "stderr.txt";
+    const std::string command = std::string("'") + SHCLIP_RENDER_PATH + "' " + arguments + " >'" + out.string() +
+                                "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    ToolRun result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = file_text(out);
+    result.err = file_text(err);
+    return result;
+  }
+  std::string path(const std::string& name) const { return (directory_ / name).string(); }
+
+  fs::path directory_;
+};
+
+TEST_F(RenderTool, HelpDescribesEveryMethodAndOption) {
+  const ToolRun run_result = run("--help");
+  EXPECT_EQ(run_result.exit_code, 0);
+  for (const char* word : {"usage:", "sh-legendre", "ltc", "arvo", "reference", "diff", "--order", "--size",
+                           "--backend", "--frames", "--reference", "--diff-of", "Phong"})
+    EXPECT_NE(run_result.out.find(word), std::string::npos) << word;
+}
+
+TEST_F(RenderTool, MissingSceneFileFailsWithItsName) {
+  const ToolRun run_result = run("'" + path("no_such_scene.gltf") + "' --out '" + path("x.png") + "'");
+  EXPECT_EQ(run_result.exit_code, 1);
+  EXPECT_NE(run_result.err.find("no_such_scene.gltf"), std::string::npos) << run_result.err;
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(RenderTool, UsageErrorsExitWithTwoAndSayWhy) {
+  const std::string base = "'" + kScene + "' --out '" + path("x.png") + "' ";
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"--method phong", "unknown method 'phong'"},
+      {"--backend vulkan", "not built yet"},
+      {"--backend metal", "unknown backend 'metal'"},
+      {"--order 0", "bad --order '0'"},
+      {"--order 17", "bad --order '17'"},
+      {"--frames x", "bad --frames 'x'"},
+      {"--size 10", "10"},
+      {"--method diff", "needs --reference"},
+      {"--diff-of reference", "unknown --diff-of method"},
+      {"--colour red", "unknown option '--colour'"},
+  };
+  for (const auto& c : cases) {
+    const ToolRun run_result = run(base + c.arguments);
+    EXPECT_EQ(run_result.exit_code, 2) << c.arguments;
+    EXPECT_NE(run_result.err.find(c.message), std::string::npos) << c.arguments << ": " << run_result.err;
+  }
+  const ToolRun no_out = run("'" + kScene + "'");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("--out is required"), std::string::npos);
+  const ToolRun bad_extension = run("'" + kScene + "' --out '" + path("x.jpg") + "'");
+  EXPECT_EQ(bad_extension.exit_code, 2);
+}
+
+// A tiny reference, an LTC render compared with it (RMSE printed), and the diff heat map.
+TEST_F(RenderTool, RendersComparesAndWritesAHeatMap) {
+  const std::string scene = "'" + kScene + "' --size 16x9 ";
+  const ToolRun reference = run(scene + "--method reference --quiet --out '" + path("reference.exr") + "'");
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  const ToolRun ltc = run(scene + "--method ltc --frames 2 --out '" + path("ltc.exr") + "' --reference '" +
+                          path("reference.exr") + "'");
+  ASSERT_EQ(ltc.exit_code, 0) << ltc.err;
+  EXPECT_NE(ltc.out.find("device: OpenGL"), std::string::npos) << ltc.out;
+  EXPECT_NE(ltc.out.find("ms per frame"), std::string::npos) << ltc.out;
+  EXPECT_NE(ltc.out.find("RMSE"), std::string::npos) << ltc.out;
+  const RgbImage image = read_exr_image(path("ltc.exr"));
+  EXPECT_EQ(image.width, 16);
+  EXPECT_EQ(image.height, 9);
+
+  const ToolRun diff = run(scene + "--method diff --diff-of ltc --frames 1 --out '" + path("diff.png") +
+                           "' --reference '" + path("reference.exr") + "'");
+  ASSERT_EQ(diff.exit_code, 0) << diff.err;
+  EXPECT_NE(diff.out.find("colour bar 0"), std::string::npos) << diff.out;
+  EXPECT_TRUE(fs::exists(path("diff.png")));
+
+  const ToolRun wrong_size = run("'" + kScene + "' --size 8x8 --method ltc --out '" + path("x.png") +
+                                 "' --reference '" + path("reference.exr") + "'");
+  EXPECT_EQ(wrong_size.exit_code, 1);
+  EXPECT_NE(wrong_size.err.find("16 x 9"), std::string::npos) << wrong_size.err;
+}
+
+}  // namespace
+}  // namespace shclip::host

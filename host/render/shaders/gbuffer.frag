@@ -1,0 +1,36 @@
+// shclip-render G-buffer pass, fragment stage: four float render targets per pixel.
+//   0: world position xyz, w = pixel kind (0 background, 1 surface, 2 emitter)
+//   1: shading normal xyz (interpolated, unit, reversed on the back face of a double-sided
+//      material, as the CPU G-buffer of host/raycast does), w = material index
+//   2: surface: diffuse albedo rgb, w = perceptual roughness; emitter: its radiance rgb
+//   3: surface: specular F0 rgb, w = Phong exponent
+// Single-sided materials and one-sided lights are drawn with back-face culling, so a pixel sees
+// exactly what the ray caster and host/reference/emitter_visibility.h see.
+#version 450
+
+layout(location = 0) in vec3 world_position;
+layout(location = 1) in vec3 world_normal;
+
+uniform int pixel_kind;         // 1 surface, 2 emitter
+uniform int material_index;
+uniform int double_sided;       // 1: back faces are lit with the reversed normal
+uniform vec3 diffuse_color;     // surface: diffuse albedo; emitter: radiance
+uniform float roughness;
+uniform vec3 specular_f0;
+uniform float phong_exponent;
+
+layout(location = 0) out vec4 position_and_kind;
+layout(location = 1) out vec4 normal_and_material;
+layout(location = 2) out vec4 diffuse_and_roughness;
+layout(location = 3) out vec4 specular_and_exponent;
+
+void main() {
+  vec3 normal = world_normal;
+  float normal_length = length(normal);
+  normal = normal_length > 0.0 ? normal / normal_length : vec3(0.0, 0.0, 1.0);
+  if (double_sided != 0 && !gl_FrontFacing) normal = -normal;
+  position_and_kind = vec4(world_position, float(pixel_kind));
+  normal_and_material = vec4(normal, float(material_index));
+  diffuse_and_roughness = vec4(diffuse_color, roughness);
+  specular_and_exponent = vec4(specular_f0, phong_exponent);
+}

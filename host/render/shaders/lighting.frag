@@ -1,0 +1,152 @@
+// shclip-render lighting pass: a full-screen triangle that shades every G-buffer pixel
+// (gbuffer.frag's layout) with the scene's polygon lights, by one method chosen at compile time.
+// The host inserts after the version line:
+//   SHCLIP_RENDER_METHOD_SH   + SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE and
+//                               SHCLIP_MAX_ORDER N: the light polygon in the shading frame, clipped
+//                               to the horizon, projected onto order-N SH (Belcour et al. 2018), then
+//                               the BRDF's SH table (brdf_sh_table.glsl):
+//                               radiance * (f0 A + B + albedo C)
+//   SHCLIP_RENDER_METHOD_LTC  linearly transformed cosines (Heitz et al. 2016) with the project's
+//                               fitted 64 x 64 table; the Lambert term exactly (form factor)
+//   SHCLIP_RENDER_METHOD_ARVO the Lambert term by the form factor + Arvo 1995's closed form of a
+//                               normalised Phong lobe (exponent from the material) times the cosine
+// Emitter pixels get their light's radiance unchanged; background pixels are black.
+//
+// Written for software drivers (llvmpipe): the light loop runs to a uniform bound with a
+// straight-line body (no return, break or continue inside loops), the vertex loop to the light's
+// vertex count, and the polygon arrays are sized for 8 vertices (kMaximumLightVertices).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+
+#define SHCLIP_MAX_POLYGON_VERTICES 8
+
+#if defined(SHCLIP_RENDER_METHOD_SH)
+#include "shclip/shclip.glsl"
+#include "shclip/ggx_brdf.glsl"
+#define SHCLIP_BRDF_SH_TABLE_BINDING 0
+#include "shclip/brdf_sh_table.glsl"
+#elif defined(SHCLIP_RENDER_METHOD_LTC)
+#include "shclip/ltc.glsl"
+#include "shclip/solid_angle.glsl"
+#elif defined(SHCLIP_RENDER_METHOD_ARVO)
+#include "shclip/arvo_phong.glsl"
+#include "shclip/ltc.glsl"  // shclip_polygon_clamped_cosine_form_factor (the Lambert term)
+#else
+#error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC or SHCLIP_RENDER_METHOD_ARVO"
+#endif
+
+// One light, std430 (160 bytes; GlDeferredRenderer packs the same layout).
+struct RenderLight {
+  vec4 vertices[8];  // xyz: world space, counter-clockwise seen from the front
+  vec4 radiance;     // rgb
+  int vertex_count;
+  int two_sided;
+  int padding0;
+  int padding1;
+};
+layout(std430, binding = 1) readonly buffer RenderLights {
+  RenderLight render_lights[];
+};
+
+layout(binding = 0) uniform sampler2D gbuffer_position_and_kind;
+layout(binding = 1) uniform sampler2D gbuffer_normal_and_material;
+layout(binding = 2) uniform sampler2D gbuffer_diffuse_and_roughness;
+layout(binding = 3) uniform sampler2D gbuffer_specular_and_exponent;
+#if defined(SHCLIP_RENDER_METHOD_LTC)
+// texel (x = roughness index, y = view index); LINEAR, CLAMP_TO_EDGE (ltc.glsl's layout).
+layout(binding = 4) uniform sampler2D ltc_matrix_table;  // (m00, m02, m11, m20)
+layout(binding = 5) uniform sampler2D ltc_albedo_table;  // (magnitude, fresnel, 0, 0)
+#endif
+
+uniform int light_count;
+uniform vec3 camera_position;
+
+layout(location = 0) out vec4 color;
+
+struct SurfacePoint {
+  vec3 position;
+  ShclipShadingFrame frame;  // normal = z, view in the xz-plane (ggx_brdf.glsl)
+  vec3 diffuse_albedo;
+  float roughness;  // perceptual (glTF roughness); GGX alpha = roughness^2
+  vec3 specular_f0;
+  float phong_exponent;
+};
+
+// The light's polygon seen from the point, in the shading frame (directions, any scale).
+ShclipPolygon light_polygon_in_shading_frame(int light, SurfacePoint point) {
+  vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  for (int k = 0; k < count; ++k)
+    directions[k] = shclip_to_shading_frame(point.frame, render_lights[light].vertices[k].xyz - point.position);
+  return shclip_make_polygon(directions, count);
+}
+
+// The outgoing radiance towards the viewer from one light (unshadowed), per RGB channel.
+vec3 light_contribution(int light, SurfacePoint point) {
+  ShclipPolygon polygon = light_polygon_in_shading_frame(light, point);
+  bool two_sided = render_lights[light].two_sided != 0;
+  vec3 radiance = render_lights[light].radiance.rgb;
+  // The view at or below the horizon (interpolated normals): the shared BRDF is 0 there, as in
+  // the reference (host/reference/polygon_light_integral.h).
+  float above_horizon = point.frame.cos_theta_view > 0.0 ? 1.0 : 0.0;
+#if defined(SHCLIP_RENDER_METHOD_SH)
+  // 1 for the front of the light, 0 for the back of a one-sided light, -1 for the back of a
+  // two-sided one (the reversed polygon): the sidedness rule of shclip_apply_light_sidedness.
+  float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), two_sided);
+  ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
+  float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
+  shclip_project_polygon_onto_spherical_harmonics(visible, SHCLIP_MAX_ORDER, basis_integrals);
+  // (integral of A, of B, of C): the cosine-weighted GGX's F0-linear part, its constant part and
+  // the Lambert lobe max(0, z) / pi.
+  vec3 parts = shclip_brdf_sh_integrate_parts(basis_integrals, point.roughness, point.frame.cos_theta_view,
+                                              SHCLIP_MAX_ORDER);
+  vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
+  return above_horizon * facing * radiance * brdf_integral;
+#elif defined(SHCLIP_RENDER_METHOD_LTC)
+  vec2 uv = shclip_ltc_table_uv(point.roughness, point.frame.cos_theta_view);
+  ShclipLtcCoefficients coefficients = shclip_ltc_coefficients_from_texels(
+      textureLod(ltc_matrix_table, uv, 0.0), textureLod(ltc_albedo_table, uv, 0.0));
+  ShclipGgxMaterial material;
+  material.alpha = point.roughness * point.roughness;
+  material.f0 = point.specular_f0;
+  material.diffuse_albedo = point.diffuse_albedo;
+  return above_horizon * radiance * shclip_integrate_brdf_over_polygon_with_ltc(polygon, coefficients, material, two_sided);
+#else
+  // shclip_apply_light_sidedness's rule (shclip.glsl, not included here): the solid angle's sign.
+  float solid_angle = shclip_polygon_solid_angle(polygon);
+  float facing = solid_angle >= 0.0 ? 1.0 : (two_sided ? -1.0 : 0.0);
+  // Lambert: albedo * (1/pi) integral of cos over the light above the horizon = albedo * form factor.
+  float form_factor = facing * shclip_polygon_clamped_cosine_form_factor(polygon);
+  // The mirror direction of the view about the normal (z): view = (sin, 0, cos) in the frame.
+  float cos_view = clamp(point.frame.cos_theta_view, 0.0, 1.0);
+  vec3 reflected = vec3(-sqrt(max(0.0, 1.0 - cos_view * cos_view)), 0.0, cos_view);
+  int exponent = int(clamp(floor(point.phong_exponent + 0.5), 0.0, float(SHCLIP_MAX_PHONG_EXPONENT)));
+  // Arvo 1995: (n + 2) / (2 pi) integral of max(0, r.u)^n (N.u) over the clipped light (sided).
+  ShclipPhongPolygonLightIntegrals phong =
+      shclip_integrate_phong_over_polygon_light(polygon, vec3(0.0, 0.0, 1.0), reflected, exponent, two_sided);
+  return above_horizon * radiance * (point.diffuse_albedo * form_factor + point.specular_f0 * phong.brdf_times_cosine);
+#endif
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 position_and_kind = texelFetch(gbuffer_position_and_kind, pixel, 0);
+  vec4 normal_and_material = texelFetch(gbuffer_normal_and_material, pixel, 0);
+  vec4 diffuse_and_roughness = texelFetch(gbuffer_diffuse_and_roughness, pixel, 0);
+  vec4 specular_and_exponent = texelFetch(gbuffer_specular_and_exponent, pixel, 0);
+  int kind = int(position_and_kind.w + 0.5);
+
+  vec3 radiance = vec3(0.0);
+  if (kind == 2) radiance = diffuse_and_roughness.rgb;  // an emitter: its radiance, exactly
+  if (kind == 1) {
+    SurfacePoint point;
+    point.position = position_and_kind.xyz;
+    point.frame = shclip_make_shading_frame(normal_and_material.xyz, camera_position - point.position);
+    point.diffuse_albedo = diffuse_and_roughness.rgb;
+    point.roughness = diffuse_and_roughness.w;
+    point.specular_f0 = specular_and_exponent.rgb;
+    point.phong_exponent = specular_and_exponent.w;
+    for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
+  }
+  color = vec4(radiance, 1.0);
+}
