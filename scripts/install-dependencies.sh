@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config python3
+  build-essential cmake ninja-build pkg-config python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   glslang-tools
   # host/: glTF scenes, host math, image files

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""The main job's comparison: renders one scene with every method and writes a labelled
+side-by-side image (each method and its error heat map) and a table of time per frame and error.
+
+    tools/compare_methods/compare_methods.py [--scene assets/scenes/room_spheres.gltf]
+        [--size 320x180] [--orders 2,5,8] [--frames 5] [--build build] [--out out]
+
+Steps (progress on stderr):
+  1. the exact CPU references with shclip-render-reference: the shared GGX BRDF (every method but
+     arvo is compared with it) and the Phong BRDF (--brdf phong, arvo's BRDF);
+  2. each GPU method with shclip-render --reference: sh at each order, sh-legendre at the
+     largest, ltc, arvo (and mc when the renderer has it); the figures come from the lines
+     `frame_ms_median=...` and `rmse=... max_error=...` that shclip-render prints;
+  3. each method's heat map of |method - reference| (shclip-render --method diff);
+  4. OUT/comparison.png (a grid: the reference, then per method its image and heat map, titled
+     with its time and error) and OUT/comparison.md (the table), both naming the device.
+A method that fails is reported (its error in the table) and the others still run.
+"""
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+KEY_VALUE = re.compile(r"([a-z_]+)=(\S+)")
+
+
+def log(message):
+    print(f"[compare] {message}", file=sys.stderr, flush=True)
+
+
+def run(command):
+    """Runs a command; returns (exit code, stdout, stderr) and passes stderr's progress through."""
+    log(" ".join(command))
+    process = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return process.returncode, process.stdout, process.stderr
+
+
+def parse_figures(stdout):
+    """The key=value figures shclip-render prints (frame_ms_median, rmse, max_error, device, ...)."""
+    figures = {}
+    for line in stdout.splitlines():
+        if line.startswith("frame_ms_median=") and " device=" in line:
+            figures["device"] = line.split(" device=", 1)[1].strip()
+            line = line.split(" device=", 1)[0]
+        if line.startswith(("frame_ms_median=", "rmse=")):
+            for key, value in KEY_VALUE.findall(line):
+                try:
+                    figures[key] = float(value)
+                except ValueError:
+                    figures[key] = value
+    return figures
+
+
+def method_label(method, order):
+    return f"{method} N={order}" if method in ("sh", "sh-legendre") else method
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scene", default="assets/scenes/room_spheres.gltf")
+    parser.add_argument("--size", default="320x180")
+    parser.add_argument("--orders", default="2,5,8", help="SH orders of the sh method (comma-separated)")
+    parser.add_argument("--frames", type=int, default=5)
+    parser.add_argument("--build", default="build", help="the CMake build tree")
+    parser.add_argument("--out", default="out")
+    arguments = parser.parse_args()
+
+    orders = [int(o) for o in arguments.orders.split(",") if o]
+    render = os.path.join(arguments.build, "host/render/shclip-render")
+    render_reference = os.path.join(arguments.build, "host/reference/shclip-render-reference")
+    for tool in (render, render_reference):
+        if not os.access(tool, os.X_OK):
+            sys.exit(f"compare_methods: {tool} is missing (build the targets shclip-render and "
+                     "shclip-render-reference first)")
+    if not os.path.isfile(arguments.scene):
+        sys.exit(f"compare_methods: no scene file {arguments.scene}")
+    os.makedirs(arguments.out, exist_ok=True)
+    name = os.path.splitext(os.path.basename(arguments.scene))[0]
+    prefix = os.path.join(arguments.out, name)
+
+    # 1. The references.
+    references = {}
+    for brdf in ("ggx", "phong"):
+        exr = f"{prefix}_reference_{brdf}.exr"
+        started = time.monotonic()
+        code, _, err = run([render_reference, arguments.scene, "--size", arguments.size, "--brdf", brdf,
+                            "--out", exr, "--png", exr[:-4] + ".png"])
+        if code != 0:
+            sys.exit(f"compare_methods: the {brdf} reference failed:\n{err}")
+        references[brdf] = (exr, time.monotonic() - started)
+        log(f"reference ({brdf}) in {references[brdf][1]:.1f} s")
+
+    # 2. and 3. Every method, then its heat map.
+    methods = [("sh", order) for order in orders] + [("sh-legendre", max(orders)), ("ltc", 0), ("arvo", 0)]
+    rows = []
+    for method, order in methods:
+        reference_exr = references["phong" if method == "arvo" else "ggx"][0]
+        base = f"{prefix}_{method}" + (f"_order{order}" if order else "")
+        common = ["--order", str(order or 1), "--size", arguments.size, "--backend", "gl",
+                  "--reference", reference_exr]
+        code, out, err = run([render, arguments.scene, "--method", method, "--frames", str(arguments.frames),
+                              "--out", base + ".png"] + common)
+        row = {"method": method, "order": order, "image": base + ".png",
+               "reference": "phong" if method == "arvo" else "ggx"}
+        if code != 0:
+            row["error"] = (err.strip().splitlines() or ["failed"])[-1]
+            log(f"{method_label(method, order)} failed: {row['error']}")
+            rows.append(row)
+            continue
+        row.update(parse_figures(out))
+        code, _, err = run([render, arguments.scene, "--method", "diff", "--diff-of", method, "--frames", "1",
+                            "--out", base + "_diff.png"] + common)
+        if code == 0:
+            row["heat_map"] = base + "_diff.png"
+        rows.append(row)
+
+    write_table(arguments, name, references, rows)
+    write_figure(arguments, name, references, rows)
+
+
+def write_table(arguments, name, references, rows):
+    device = next((r["device"] for r in rows if "device" in r), "unknown device")
+    ltc = next((r for r in rows if r["method"] == "ltc" and "frame_ms_median" in r), None)
+    lines = [f"# Method comparison: {name}, {arguments.size}", "",
+             f"Made by `tools/compare_methods/compare_methods.py` (scripts/run-main-job.sh) on "
+             f"{time.strftime('%Y-%m-%d %H:%M')}; GPU methods on {device}; references on the CPU "
+             f"(ggx {references['ggx'][1]:.1f} s, phong {references['phong'][1]:.1f} s).", "",
+             "Times: median frame time over the frames rendered (shclip-render). Error: against the exact "
+             "reference of the same BRDF (arvo: the Phong reference), linear radiance, all pixels and channels.",
+             "", "| method | frame time (ms) | vs ltc | RMSE | max error | compared with |",
+             "|---|---:|---:|---:|---:|---|"]
+    for row in rows:
+        label = method_label(row["method"], row["order"])
+        if "error" in row:
+            lines.append(f"| {label} | failed: {row['error']} | | | | |")
+            continue
+        ms = row.get("frame_ms_median")
+        ratio = f"{ms / ltc['frame_ms_median']:.2f}x" if ltc and ms else "-"
+        lines.append(f"| {label} | {ms:.1f} | {ratio} | {row.get('rmse', float('nan')):.4g} | "
+                     f"{row.get('max_error', float('nan')):.4g} | {row['reference']} reference |")
+    path = os.path.join(arguments.out, "comparison.md")
+    with open(path, "w") as table:
+        table.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    log(f"wrote {path}")
+
+
+def write_figure(arguments, name, references, rows):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.image as mpimg
+        import matplotlib.pyplot as plt
+    except ImportError:
+        log("matplotlib is missing: no comparison.png (scripts/install-dependencies.sh installs it)")
+        return
+    shown = [r for r in rows if "error" not in r]
+    columns = 1 + len(shown)
+    figure, axes = plt.subplots(2, columns, figsize=(3.2 * columns, 4.6), squeeze=False)
+    for axis in axes.flat:
+        axis.axis("off")
+    axes[0][0].imshow(mpimg.imread(references["ggx"][0][:-4] + ".png"))
+    axes[0][0].set_title("reference (GGX)\nexact, CPU", fontsize=8)
+    axes[1][0].imshow(mpimg.imread(references["phong"][0][:-4] + ".png"))
+    axes[1][0].set_title("reference (Phong)\nfor arvo", fontsize=8)
+    for column, row in enumerate(shown, start=1):
+        axes[0][column].imshow(mpimg.imread(row["image"]))
+        axes[0][column].set_title(f"{method_label(row['method'], row['order'])}\n"
+                                  f"{row.get('frame_ms_median', float('nan')):.1f} ms/frame", fontsize=8)
+        if "heat_map" in row:
+            axes[1][column].imshow(mpimg.imread(row["heat_map"]))
+            axes[1][column].set_title(f"|error|, RMSE {row.get('rmse', float('nan')):.3g}", fontsize=8)
+    device = next((r["device"] for r in rows if "device" in r), "unknown device")
+    figure.suptitle(f"{name} at {arguments.size}: methods (top) and |method - reference| (bottom); {device}",
+                    fontsize=9)
+    figure.tight_layout()
+    path = os.path.join(arguments.out, "comparison.png")
+    figure.savefig(path, dpi=110)
+    log(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
