@@ -1,7 +1,8 @@
 # Tests that cross components. Unit tests live beside the code (cpu_reference/*_test.cpp).
 add_subdirectory(cli)
 add_subdirectory(glsl)
-add_subdirectory(stability)  # the stability suite (labels stability, known-gap)
+add_subdirectory(stability)  # the stability suite (label stability)
+add_subdirectory(golden)     # golden images of the deferred renderer (label render)
 add_subdirectory(fuzz)       # libFuzzer targets with clang (label fuzz); the property test (unit)
 if(SHCLIP_BUILD_GPU_BACKENDS)
   add_subdirectory(parity)

@@ -207,6 +207,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   for (unsigned& texture : gbuffer_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
   make_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
   make_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
+  make_target(monte_carlo_history_texture_, GL_RGBA32F, GL_RGBA);
   gl.BindTexture(GL_TEXTURE_2D, 0);
 
   gl.GenFramebuffers(1, &gbuffer_framebuffer_);
@@ -253,6 +254,7 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   gl.DeleteTextures(kGbufferTargetCount, gbuffer_textures_);
   gl.DeleteTextures(1, &depth_texture_);
   gl.DeleteTextures(1, &radiance_texture_);
+  gl.DeleteTextures(1, &monte_carlo_history_texture_);
   gl.DeleteTextures(2, ltc_textures_);
   if (light_buffer_) gl.DeleteBuffers(1, &light_buffer_);
   if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
@@ -276,6 +278,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
       break;
     case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
     case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
+    case ShadingMethod::mc: defines = "#define SHCLIP_RENDER_METHOD_MC\n"; break;
   }
   const auto start = std::chrono::steady_clock::now();
   std::string error;
@@ -350,7 +353,7 @@ void GlDeferredRenderer::draw_gbuffer() {
   gl.Disable(GL_DEPTH_TEST);
 }
 
-void GlDeferredRenderer::draw_lighting(unsigned program) {
+void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) {
   const gpu::GlFunctions& gl = context_->gl();
   gl.BindFramebuffer(GL_FRAMEBUFFER, lighting_framebuffer_);
   gl.Viewport(0, 0, width_, height_);
@@ -369,6 +372,12 @@ void GlDeferredRenderer::draw_lighting(unsigned program) {
     gl.ActiveTexture(GL_TEXTURE4 + t);
     gl.BindTexture(GL_TEXTURE_2D, ltc_textures_[t]);
   }
+  // mc's uniforms (location -1, a no-op, in the other variants) and its previous running mean.
+  gl.Uniform1i(gl.GetUniformLocation(program, "mc_frame_index"), monte_carlo_frame);
+  gl.Uniform1i(gl.GetUniformLocation(program, "mc_samples_per_frame"), monte_carlo_samples_per_frame_);
+  gl.Uniform1i(gl.GetUniformLocation(program, "mc_first_frame"), monte_carlo_first_frame_);
+  gl.ActiveTexture(GL_TEXTURE6);
+  gl.BindTexture(GL_TEXTURE_2D, monte_carlo_history_texture_);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
@@ -423,11 +432,18 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   for (int frame = 0; frame < frames; ++frame) {
+    if (method == ShadingMethod::mc) {
+      // Ping-pong: last frame's running mean becomes the history this frame reads, and the
+      // other target receives the new mean (frame 0 ignores the history).
+      std::swap(radiance_texture_, monte_carlo_history_texture_);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, lighting_framebuffer_);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, radiance_texture_, 0);
+    }
     const auto start = std::chrono::steady_clock::now();
     gl.QueryCounter(queries_[0], GL_TIMESTAMP);
     draw_gbuffer();
     gl.BeginQuery(GL_TIME_ELAPSED, queries_[2]);
-    draw_lighting(program);
+    draw_lighting(program, frame);
     gl.EndQuery(GL_TIME_ELAPSED);
     gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.Finish();
@@ -444,6 +460,16 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
   result.radiance = read_radiance();
   context_->check_error("rendering a frame");
   return result;
+}
+
+void GlDeferredRenderer::set_monte_carlo_samples_per_frame(int samples) {
+  if (samples < 1) throw InvalidInput("Monte Carlo samples per frame " + std::to_string(samples) + " (at least 1)");
+  monte_carlo_samples_per_frame_ = samples;
+}
+
+void GlDeferredRenderer::set_monte_carlo_first_frame(int first_frame) {
+  if (first_frame < 0) throw InvalidInput("Monte Carlo first frame " + std::to_string(first_frame) + " (at least 0)");
+  monte_carlo_first_frame_ = first_frame;
 }
 
 GpuGBuffer GlDeferredRenderer::render_gbuffer() {

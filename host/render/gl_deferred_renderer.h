@@ -11,6 +11,11 @@
 // at (x + 0.5, y + 0.5), back faces of single-sided materials culled, normals reversed on back
 // faces of double-sided ones, and image row 0 at the top (the GL rows are flipped on readback).
 //
+// The mc method is progressive: frame k writes the running mean of frames 0..k (each frame
+// mc_samples_per_frame estimator iterations per pixel and light, seeded by the frame index), the
+// lighting shader reading the previous mean from a second RGBA32F target (ping-pong), so a render
+// of K frames returns the K-frame mean without a readback per frame.
+//
 // Each (method, order) is a compile-time variant of the lighting shader (#defines), compiled on
 // first use and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
 // Times come from GL timer queries (GL_TIME_ELAPSED around the lighting pass, GL_TIMESTAMP
@@ -78,11 +83,20 @@ class GlDeferredRenderer {
   // "OpenGL <version> on <renderer>".
   const std::string& device_description() const;
 
-  // Renders `frames` frames (>= 1) with the method; the image is the last one's. The order is
-  // used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and ignored
-  // by the others. A newly compiled variant first draws one untimed frame (a driver may finish
-  // compiling at the first draw).
+  // Renders `frames` frames (>= 1) with the method; the image is the last one's, for mc the mean
+  // of the `frames` progressive frames (the same random numbers on every call). The
+  // order is used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and
+  // ignored by the others. A newly compiled variant first draws one untimed frame (a driver may
+  // finish compiling at the first draw).
   GlRenderResult render(ShadingMethod method, int order, int frames = 1);
+
+  // mc: estimator iterations per pixel, per light, per frame (>= 1, else InvalidInput; default
+  // 1). Each iteration takes one light sample and one BRDF sample.
+  void set_monte_carlo_samples_per_frame(int samples);
+  int monte_carlo_samples_per_frame() const { return monte_carlo_samples_per_frame_; }
+  // mc: the random numbers' frame index of a render's first frame (>= 0, default 0); frame k of a
+  // render uses first_frame + k. Renders whose frame ranges do not overlap are independent.
+  void set_monte_carlo_first_frame(int first_frame);
 
   // Runs the G-buffer pass alone and reads it back.
   GpuGBuffer render_gbuffer();
@@ -95,7 +109,8 @@ class GlDeferredRenderer {
   };
   unsigned lighting_program(ShadingMethod method, int order, double& compile_seconds);
   void draw_gbuffer();
-  void draw_lighting(unsigned program);
+  // monte_carlo_frame: the mc frame index (the other methods ignore it).
+  void draw_lighting(unsigned program, int monte_carlo_frame = 0);
   RgbImage read_radiance();
 
   std::unique_ptr<gpu::GlContext> context_;
@@ -107,6 +122,9 @@ class GlDeferredRenderer {
   unsigned gbuffer_framebuffer_ = 0, lighting_framebuffer_ = 0;
   unsigned gbuffer_textures_[4] = {0, 0, 0, 0};
   unsigned depth_texture_ = 0, radiance_texture_ = 0;
+  // mc's previous running mean; swapped with radiance_texture_ before each mc frame (ping-pong).
+  unsigned monte_carlo_history_texture_ = 0;
+  int monte_carlo_samples_per_frame_ = 1, monte_carlo_first_frame_ = 0;
   unsigned light_buffer_ = 0, brdf_sh_buffer_ = 0;
   unsigned ltc_textures_[2] = {0, 0};
   unsigned empty_vertex_array_ = 0;

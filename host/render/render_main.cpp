@@ -1,5 +1,5 @@
 // shclip-render: renders a glTF scene with polygon lights by one method (the OpenGL deferred
-// renderer's sh, sh-legendre, ltc, arvo, or the CPU reference), compares it with a reference
+// renderer's sh, sh-legendre, ltc, arvo, mc, or the CPU reference), compares it with a reference
 // image, or writes an error heat map. The rendering is in the library (gl_deferred_renderer.h,
 // host/reference); this file parses the command line, prints the figures and writes files.
 #include <algorithm>
@@ -20,12 +20,13 @@
 #include "render_size.h"
 #include "shading_method.h"
 #include "shclip/errors.h"
+#include "vulkan_deferred_renderer.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|reference|diff]\n"
-    "                     [--order N] [--size WxH] [--backend gl] [--frames K] [--reference FILE.exr]\n"
+    "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
+    "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
     "                     [--diff-of METHOD] [--threads N] [--quiet]\n";
 
 constexpr const char* kHelp =
@@ -39,16 +40,22 @@ constexpr const char* kHelp =
     "                    with the Legendre-recurrence integrator; ltc: linearly transformed cosines\n"
     "                    (Heitz et al. 2016, the project's fitted table); arvo: Lambert + a normalised\n"
     "                    Phong lobe in closed form (Arvo 1995; NOTE a Phong BRDF, not the GGX of the\n"
-    "                    others and of the reference); reference: the exact CPU image (adaptive\n"
+    "                    others and of the reference); mc: progressive Monte Carlo, light and GGX\n"
+    "                    BRDF sampling combined with MIS, the mean of --frames frames (converges to\n"
+    "                    the reference); reference: the exact CPU image (adaptive\n"
     "                    quadrature, progress on stderr); diff: a heat map of |METHOD - reference|\n"
     "                    (see --diff-of; needs --reference)\n"
     "  --order N         SH order, 1 to 16 (default 8; orders above 8 compile slowly on llvmpipe);\n"
-    "                    accepted and ignored by ltc, arvo and reference\n"
+    "                    accepted and ignored by ltc, arvo, mc and reference\n"
     "  --size WxH        image size (default 320x180)\n"
-    "  --backend B       gl (default: OpenGL 4.5 through headless EGL); vulkan is not built yet\n"
+    "  --backend B       gl (default: OpenGL 4.5 through headless EGL) or vulkan (Vulkan 1.1, offscreen,\n"
+    "                    any device: lavapipe without a GPU; the same shaders as SPIR-V)\n"
     "  --out FILE        .exr: linear RGB radiance (float); .png: ACES-tone-mapped sRGB (for diff:\n"
     "                    the heat map, display-referred)\n"
-    "  --frames K        frames to render and time (default 5); the median is printed\n"
+    "  --frames K        frames to render and time (default 5; mc: 64, its image is the mean of the\n"
+    "                    K progressive frames); the median time is printed\n"
+    "  --samples S       mc: estimator iterations (one light + one BRDF sample each) per pixel, per\n"
+    "                    light, per frame (default 1)\n"
     "  --reference FILE  a reference EXR of the same size (e.g. from --method reference): prints\n"
     "                    RMSE, relative RMSE and the max error over pixels and channels\n"
     "  --diff-of METHOD  the method the diff renders (default sh)\n"
@@ -71,7 +78,7 @@ int usage_error(const std::string& message) {
 
 struct Arguments {
   std::string scene, out, reference, method = "sh", diff_of = "sh", backend = "gl", size = "320x180";
-  int order = 8, frames = 5, threads = 2;
+  int order = 8, frames = 0, samples = 1, threads = 2;  // frames 0: the method's default (5; mc 64)
   bool quiet = false;
 };
 
@@ -93,7 +100,8 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
       continue;
     }
     if (flag != "--method" && flag != "--order" && flag != "--size" && flag != "--backend" && flag != "--out" &&
-        flag != "--reference" && flag != "--frames" && flag != "--diff-of" && flag != "--threads")
+        flag != "--reference" && flag != "--frames" && flag != "--samples" && flag != "--diff-of" &&
+        flag != "--threads")
       return "unknown option '" + flag + "'";
     if (i + 1 >= argc) return flag + " needs a value";
     const std::string value = argv[++i];
@@ -107,12 +115,17 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
       char* end = nullptr;
       const long number = std::strtol(value.c_str(), &end, 10);
       const long smallest = 1;
-      const long largest = flag == "--order" ? shclip::host::kMaximumShOrder : flag == "--frames" ? 1000 : 256;
+      const long largest = flag == "--order"     ? shclip::host::kMaximumShOrder
+                           : flag == "--frames"  ? 100000
+                           : flag == "--samples" ? 4096
+                                                 : 256;
       if (value.empty() || *end != '\0' || number < smallest || number > largest)
         return "bad " + flag + " '" + value + "' (an integer " + std::to_string(smallest) + " to " +
                std::to_string(largest) + ")";
-      (flag == "--order" ? arguments.order : flag == "--frames" ? arguments.frames : arguments.threads) =
-          static_cast<int>(number);
+      (flag == "--order"     ? arguments.order
+       : flag == "--frames"  ? arguments.frames
+       : flag == "--samples" ? arguments.samples
+                             : arguments.threads) = static_cast<int>(number);
     }
   }
   if (arguments.scene.empty()) return "no scene given";
@@ -121,14 +134,47 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     return "--out '" + arguments.out + "' must end in .exr or .png";
   const bool known = arguments.method == "reference" || arguments.method == "diff" ||
                      shclip::host::parse_shading_method(arguments.method).has_value();
-  if (!known) return "unknown method '" + arguments.method + "' (sh, sh-legendre, ltc, arvo, reference, diff)";
+  if (!known) return "unknown method '" + arguments.method + "' (sh, sh-legendre, ltc, arvo, mc, reference, diff)";
   if (!shclip::host::parse_shading_method(arguments.diff_of))
-    return "unknown --diff-of method '" + arguments.diff_of + "' (sh, sh-legendre, ltc, arvo)";
+    return "unknown --diff-of method '" + arguments.diff_of + "' (sh, sh-legendre, ltc, arvo, mc)";
+  const std::string rendered = arguments.method == "diff" ? arguments.diff_of : arguments.method;
+  if (arguments.frames == 0) arguments.frames = rendered == "mc" ? 64 : 5;
   if (arguments.method == "diff" && arguments.reference.empty()) return "--method diff needs --reference FILE.exr";
-  if (arguments.backend == "vulkan")
-    return "--backend vulkan: the Vulkan backend of shclip-render is not built yet (use --backend gl)";
-  if (arguments.backend != "gl") return "unknown backend '" + arguments.backend + "' (gl)";
+  if (arguments.backend != "gl" && arguments.backend != "vulkan")
+    return "unknown backend '" + arguments.backend + "' (gl, vulkan)";
   return "";
+}
+
+// --backend vulkan: renders with VulkanDeferredRenderer and prints what the OpenGL branch of main
+// prints (the same machine-readable line; the times are Vulkan timestamps).
+shclip::host::RgbImage render_on_vulkan(const shclip::host::Scene& scene, const shclip::host::RenderSize& size,
+                                        shclip::host::ShadingMethod method, int order, int frames, int samples) {
+  using namespace shclip::host;
+  VulkanDeferredRenderer renderer(scene, size.width, size.height);
+  std::printf("device: %s\n", renderer.device_description().c_str());
+  std::fflush(stdout);
+  if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(samples);
+  const GlRenderResult result = renderer.render(method, order, frames);
+  const std::string order_text =
+      shading_method_uses_order(method) ? ", order " + std::to_string(order)
+      : method == ShadingMethod::mc
+          ? ", " + std::to_string(samples) + " sample(s) per pixel per light per frame, the image the mean of the frames (" +
+                std::to_string(samples * frames) + " per pixel per light)"
+          : std::string();
+  std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, fence); "
+              "Vulkan timestamps: frame %.2f ms, lighting pass %.2f ms\n",
+              shading_method_name(method), order_text.c_str(), result.compile_seconds, frames,
+              result.median_wall_milliseconds(), result.median_frame_milliseconds(),
+              result.median_lighting_milliseconds());
+  double fastest = result.frames.front().frame_milliseconds, slowest = fastest;
+  for (const GlFrameTimes& frame : result.frames) {
+    fastest = std::min(fastest, frame.frame_milliseconds);
+    slowest = std::max(slowest, frame.frame_milliseconds);
+  }
+  std::printf("frame_ms_median=%.4f frame_ms_min=%.4f frame_ms_max=%.4f compile_s=%.3f device=%s\n",
+              result.median_frame_milliseconds(), fastest, slowest, result.compile_seconds,
+              renderer.device_description().c_str());
+  return result.radiance;
 }
 
 void write_image(const std::string& path, const shclip::host::RgbImage& image, bool display_referred) {
@@ -202,15 +248,24 @@ int main(int argc, char** argv) {
                   "estimate %.3g\n",
                   1e3 * seconds, render.max_error_estimate);
       image = std::move(render.radiance);
+    } else if (arguments.backend == "vulkan") {
+      const ShadingMethod method =
+          *parse_shading_method(arguments.method == "diff" ? arguments.diff_of : arguments.method);
+      image = render_on_vulkan(scene, size, method, arguments.order, arguments.frames, arguments.samples);
     } else {
       const ShadingMethod method =
           *parse_shading_method(arguments.method == "diff" ? arguments.diff_of : arguments.method);
       GlDeferredRenderer renderer(scene, size.width, size.height);
       std::printf("device: %s\n", renderer.device_description().c_str());
       std::fflush(stdout);
+      if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(arguments.samples);
       const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
       const std::string order_text =
-          shading_method_uses_order(method) ? ", order " + std::to_string(arguments.order) : std::string();
+          shading_method_uses_order(method) ? ", order " + std::to_string(arguments.order)
+          : method == ShadingMethod::mc
+              ? ", " + std::to_string(arguments.samples) + " sample(s) per pixel per light per frame, the image the mean "
+                "of the frames (" + std::to_string(arguments.samples * arguments.frames) + " per pixel per light)"
+              : std::string();
       std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, glFinish); "
                   "GL timer queries: frame %.2f ms, lighting pass %.2f ms\n",
                   shading_method_name(method), order_text.c_str(), result.compile_seconds, arguments.frames,

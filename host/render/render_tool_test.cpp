@@ -68,7 +68,7 @@ TEST_F(RenderTool, HelpDescribesEveryMethodAndOption) {
   const ToolRun run_result = run("--help");
   EXPECT_EQ(run_result.exit_code, 0);
   for (const char* word : {"usage:", "sh-legendre", "ltc", "arvo", "reference", "diff", "--order", "--size",
-                           "--backend", "--frames", "--reference", "--diff-of", "Phong"})
+                           "--backend", "--frames", "--reference", "--diff-of", "Phong", "mc", "--samples", "MIS"})
     EXPECT_NE(run_result.out.find(word), std::string::npos) << word;
 }
 
@@ -85,11 +85,11 @@ TEST_F(RenderTool, UsageErrorsExitWithTwoAndSayWhy) {
     std::string arguments, message;
   } cases[] = {
       {"--method phong", "unknown method 'phong'"},
-      {"--backend vulkan", "not built yet"},
       {"--backend metal", "unknown backend 'metal'"},
       {"--order 0", "bad --order '0'"},
       {"--order 17", "bad --order '17'"},
       {"--frames x", "bad --frames 'x'"},
+      {"--samples 0", "bad --samples '0'"},
       {"--size 10", "10"},
       {"--method diff", "needs --reference"},
       {"--diff-of reference", "unknown --diff-of method"},
@@ -132,6 +132,43 @@ TEST_F(RenderTool, RendersComparesAndWritesAHeatMap) {
                                  "' --reference '" + path("reference.exr") + "'");
   EXPECT_EQ(wrong_size.exit_code, 1);
   EXPECT_NE(wrong_size.err.find("16 x 9"), std::string::npos) << wrong_size.err;
+}
+
+// mc: progressive frames with --samples, compared with a reference, and as the diff's method.
+TEST_F(RenderTool, RendersMonteCarloAndItsDiff) {
+  const std::string scene = "'" + kScene + "' --size 16x9 ";
+  const ToolRun reference = run(scene + "--method reference --quiet --out '" + path("reference.exr") + "'");
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  const ToolRun mc = run(scene + "--method mc --frames 4 --samples 2 --out '" + path("mc.exr") + "' --reference '" +
+                         path("reference.exr") + "'");
+  ASSERT_EQ(mc.exit_code, 0) << mc.err;
+  EXPECT_NE(mc.out.find("method mc, 2 sample(s) per pixel per light per frame"), std::string::npos) << mc.out;
+  EXPECT_NE(mc.out.find("4 frame(s)"), std::string::npos) << mc.out;
+  EXPECT_NE(mc.out.find("RMSE"), std::string::npos) << mc.out;
+  EXPECT_EQ(read_exr_image(path("mc.exr")).width, 16);
+  const ToolRun diff = run(scene + "--method diff --diff-of mc --frames 2 --out '" + path("diff.png") +
+                           "' --reference '" + path("reference.exr") + "'");
+  ASSERT_EQ(diff.exit_code, 0) << diff.err;
+  EXPECT_NE(diff.out.find("|mc - reference|"), std::string::npos) << diff.out;
+  EXPECT_TRUE(fs::exists(path("diff.png")));
+  // Without --frames, mc renders 64 frames.
+  const ToolRun defaults = run(scene + "--method mc --out '" + path("mc64.exr") + "'");
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  EXPECT_NE(defaults.out.find("64 frame(s)"), std::string::npos) << defaults.out;
+}
+
+// --backend vulkan: the same tool on VulkanDeferredRenderer (lavapipe on CI; it FAILS, with the
+// Vulkan error on stderr, where no device can be created).
+TEST_F(RenderTool, VulkanBackendRendersAnExr) {
+  const ToolRun ltc = run("'" + kScene + "' --size 16x9 --backend vulkan --method ltc --frames 2 --out '" +
+                          path("ltc.exr") + "'");
+  ASSERT_EQ(ltc.exit_code, 0) << ltc.err;
+  EXPECT_NE(ltc.out.find("device: Vulkan 1."), std::string::npos) << ltc.out;
+  EXPECT_NE(ltc.out.find("Vulkan timestamps"), std::string::npos) << ltc.out;
+  EXPECT_NE(ltc.out.find("frame_ms_median="), std::string::npos) << ltc.out;
+  const RgbImage image = read_exr_image(path("ltc.exr"));
+  EXPECT_EQ(image.width, 16);
+  EXPECT_EQ(image.height, 9);
 }
 
 }  // namespace

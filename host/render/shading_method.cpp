@@ -8,12 +8,14 @@ const char* shading_method_name(ShadingMethod method) {
     case ShadingMethod::sh_legendre: return "sh-legendre";
     case ShadingMethod::ltc: return "ltc";
     case ShadingMethod::arvo: return "arvo";
+    case ShadingMethod::mc: return "mc";
   }
   return "?";
 }
 
 std::optional<ShadingMethod> parse_shading_method(const std::string& name) {
-  for (ShadingMethod method : {ShadingMethod::sh, ShadingMethod::sh_legendre, ShadingMethod::ltc, ShadingMethod::arvo})
+  for (ShadingMethod method : {ShadingMethod::sh, ShadingMethod::sh_legendre, ShadingMethod::ltc, ShadingMethod::arvo,
+                                 ShadingMethod::mc})
     if (name == shading_method_name(method)) return method;
   return std::nullopt;
 }

@@ -6,6 +6,8 @@
 //   ltc          linearly transformed cosines (Heitz et al. 2016), the project's fitted table
 //   arvo         Lambert by the form factor + a normalised Phong lobe by Arvo 1995 (a different
 //                BRDF from the GGX of the other methods and of the reference)
+//   mc           progressive Monte Carlo: light and BRDF sampling combined with MIS
+//                (host/monte_carlo), the running mean over frames converging to the reference
 #pragma once
 
 #include <optional>
@@ -13,9 +15,9 @@
 
 namespace shclip::host {
 
-enum class ShadingMethod { sh, sh_legendre, ltc, arvo };
+enum class ShadingMethod { sh, sh_legendre, ltc, arvo, mc };
 
-// "sh", "sh-legendre", "ltc", "arvo".
+// "sh", "sh-legendre", "ltc", "arvo", "mc".
 const char* shading_method_name(ShadingMethod method);
 // The method of a name above, or nothing.
 std::optional<ShadingMethod> parse_shading_method(const std::string& name);

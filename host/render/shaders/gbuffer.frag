@@ -11,6 +11,19 @@
 layout(location = 0) in vec3 world_position;
 layout(location = 1) in vec3 world_normal;
 
+#if defined(SHCLIP_RENDER_VULKAN)
+// Vulkan: the uniforms below as one push-constant block, shared with gbuffer.vert.
+layout(push_constant) uniform GbufferParameters {
+  mat4 view_projection;
+  vec3 diffuse_color;
+  float roughness;
+  vec3 specular_f0;
+  float phong_exponent;
+  int pixel_kind;
+  int material_index;
+  int double_sided;
+};
+#else
 uniform int pixel_kind;         // 1 surface, 2 emitter
 uniform int material_index;
 uniform int double_sided;       // 1: back faces are lit with the reversed normal
@@ -18,6 +31,7 @@ uniform vec3 diffuse_color;     // surface: diffuse albedo; emitter: radiance
 uniform float roughness;
 uniform vec3 specular_f0;
 uniform float phong_exponent;
+#endif
 
 layout(location = 0) out vec4 position_and_kind;
 layout(location = 1) out vec4 normal_and_material;

@@ -10,6 +10,12 @@
 //                               fitted 64 x 64 table; the Lambert term exactly (form factor)
 //   SHCLIP_RENDER_METHOD_ARVO the Lambert term by the form factor + Arvo 1995's closed form of a
 //                               normalised Phong lobe (exponent from the material) times the cosine
+//   SHCLIP_RENDER_METHOD_MC   progressive Monte Carlo (host/monte_carlo/shaders/monte_carlo_lighting.glsl:
+//                               light + GGX/Lambert BRDF sampling with MIS): mc_samples_per_frame
+//                               iterations per light, seeded by (pixel, (mc_first_frame +
+//                               mc_frame_index) * light_count + light); surface pixels output the
+//                               running mean of frames 0..mc_frame_index (mc_previous_mean holds
+//                               frames 0..k-1, ping-pong); emitters and background as above
 // Emitter pixels get their light's radiance unchanged; background pixels are black.
 //
 // Written for software drivers (llvmpipe): the light loop runs to a uniform bound with a
@@ -31,8 +37,11 @@
 #elif defined(SHCLIP_RENDER_METHOD_ARVO)
 #include "shclip/arvo_phong.glsl"
 #include "shclip/ltc.glsl"  // shclip_polygon_clamped_cosine_form_factor (the Lambert term)
+#elif defined(SHCLIP_RENDER_METHOD_MC)
+#define SHCLIP_MC_MAX_LIGHT_VERTICES 8
+#include "shaders/monte_carlo_lighting.glsl"  // include path: glsl/ and host/monte_carlo/
 #else
-#error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC or SHCLIP_RENDER_METHOD_ARVO"
+#error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC, SHCLIP_RENDER_METHOD_ARVO or SHCLIP_RENDER_METHOD_MC"
 #endif
 
 // One light, std430 (160 bytes; GlDeferredRenderer packs the same layout).
@@ -48,6 +57,31 @@ layout(std430, binding = 1) readonly buffer RenderLights {
   RenderLight render_lights[];
 };
 
+#if defined(SHCLIP_RENDER_VULKAN)
+// Vulkan (VulkanDeferredRenderer): descriptor set 0 has one binding namespace for buffers and
+// images, so the samplers follow the two storage buffers (0, 1), and the two plain uniforms are
+// push constants (std430: camera_position at offset 0, light_count at 12).
+layout(binding = 2) uniform sampler2D gbuffer_position_and_kind;
+layout(binding = 3) uniform sampler2D gbuffer_normal_and_material;
+layout(binding = 4) uniform sampler2D gbuffer_diffuse_and_roughness;
+layout(binding = 5) uniform sampler2D gbuffer_specular_and_exponent;
+#if defined(SHCLIP_RENDER_METHOD_LTC)
+layout(binding = 6) uniform sampler2D ltc_matrix_table;  // as below
+layout(binding = 7) uniform sampler2D ltc_albedo_table;
+#endif
+#if defined(SHCLIP_RENDER_METHOD_MC)
+layout(binding = 8) uniform sampler2D mc_previous_mean;  // as below
+#endif
+layout(push_constant) uniform RenderLightingParameters {
+  vec3 camera_position;
+  int light_count;
+#if defined(SHCLIP_RENDER_METHOD_MC)
+  int mc_frame_index;  // the mc uniforms below (offsets 16, 20, 24)
+  int mc_first_frame;
+  int mc_samples_per_frame;
+#endif
+};
+#else
 layout(binding = 0) uniform sampler2D gbuffer_position_and_kind;
 layout(binding = 1) uniform sampler2D gbuffer_normal_and_material;
 layout(binding = 2) uniform sampler2D gbuffer_diffuse_and_roughness;
@@ -60,8 +94,18 @@ layout(binding = 5) uniform sampler2D ltc_albedo_table;  // (magnitude, fresnel,
 
 uniform int light_count;
 uniform vec3 camera_position;
+#endif
 
 layout(location = 0) out vec4 color;
+
+#if defined(SHCLIP_RENDER_METHOD_MC) && !defined(SHCLIP_RENDER_VULKAN)
+// The mc method's own resources (GlDeferredRenderer::draw_lighting sets them); under Vulkan the
+// three ints are in RenderLightingParameters and the sampler is at binding 8 (above).
+uniform int mc_frame_index;        // k: this frame's index in the progressive sequence, from 0
+uniform int mc_first_frame;        // the seed's frame is mc_first_frame + k (independent runs)
+uniform int mc_samples_per_frame;  // estimator iterations per pixel, per light, per frame
+layout(binding = 6) uniform sampler2D mc_previous_mean;  // the mean of frames 0..k-1 (unused at k = 0)
+#endif
 
 struct SurfacePoint {
   vec3 position;
@@ -72,6 +116,24 @@ struct SurfacePoint {
   float phong_exponent;
 };
 
+#if defined(SHCLIP_RENDER_METHOD_MC)
+// One frame's Monte Carlo estimate of the outgoing radiance towards the viewer from one light
+// (unshadowed): the mean of mc_samples_per_frame MIS iterations. Every (pixel, frame, light) gets
+// its own seed, so frames are independent and their running mean converges to the reference.
+vec3 light_contribution(int light, SurfacePoint point) {
+  vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES];
+  int count = min(render_lights[light].vertex_count, SHCLIP_MC_MAX_LIGHT_VERTICES);
+  for (int k = 0; k < count; ++k) vertices[k] = render_lights[light].vertices[k].xyz;
+  ShclipGgxMaterial material;
+  material.alpha = point.roughness * point.roughness;
+  material.f0 = point.specular_f0;
+  material.diffuse_albedo = point.diffuse_albedo;
+  uvec3 seed = uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * light_count + light));
+  return shclip_mc_estimate_polygon_light(point.position, point.frame.normal, camera_position - point.position,
+                                          material, vertices, count, render_lights[light].radiance.rgb,
+                                          render_lights[light].two_sided != 0, seed, mc_samples_per_frame);
+}
+#else
 // The light's polygon seen from the point, in the shading frame (directions, any scale).
 ShclipPolygon light_polygon_in_shading_frame(int light, SurfacePoint point) {
   vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
@@ -127,6 +189,7 @@ vec3 light_contribution(int light, SurfacePoint point) {
   return above_horizon * radiance * (point.diffuse_albedo * form_factor + point.specular_f0 * phong.brdf_times_cosine);
 #endif
 }
+#endif  // SHCLIP_RENDER_METHOD_MC
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -147,6 +210,14 @@ void main() {
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
+#if defined(SHCLIP_RENDER_METHOD_MC)
+    // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background
+    // pixels skip it and so stay exact.
+    if (mc_frame_index > 0) {
+      vec3 previous = texelFetch(mc_previous_mean, pixel, 0).rgb;
+      radiance = previous + (radiance - previous) / float(mc_frame_index + 1);
+    }
+#endif
   }
   color = vec4(radiance, 1.0);
 }
