@@ -41,7 +41,8 @@ Real girard_triangle_solid_angle(const Vector3<Real>& a, const Vector3<Real>& b,
   const Real angle_b = std::atan2(length(b) * magnitude, -dot(cross_bc, cross_ab));
   const Real angle_c = std::atan2(length(c) * magnitude, -dot(cross_ca, cross_bc));
   const Real excess = angle_a + angle_b + angle_c - std::numbers::pi_v<Real>;
-  return det <= 0 ? excess : -excess;
+  // det = 0: the three on one great circle (e.g. a repeated vertex), area 0.
+  return det == 0 ? Real(0) : (det < 0 ? excess : -excess);
 }
 
 // Below this cosine between two vertices (an arc above ~154 degrees) the triangle goes to Girard.

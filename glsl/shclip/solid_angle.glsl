@@ -38,7 +38,8 @@ float shclip_girard_triangle_solid_angle(vec3 a, vec3 b, vec3 c) {
   float angle_b = shclip_atan2(shclip_length(b) * magnitude, -shclip_dot(cross_bc, cross_ab));
   float angle_c = shclip_atan2(shclip_length(c) * magnitude, -shclip_dot(cross_ca, cross_bc));
   float excess = angle_a + angle_b + angle_c - SHCLIP_PI;
-  return det <= 0.0 ? excess : -excess;
+  // det = 0: the three on one great circle (e.g. a repeated vertex), area 0.
+  return det == 0.0 ? 0.0 : (det < 0.0 ? excess : -excess);
 }
 float shclip_triangle_solid_angle(vec3 a, vec3 b, vec3 c) {
   float la = shclip_length(a), lb = shclip_length(b), lc = shclip_length(c);
@@ -67,9 +68,10 @@ float shclip_polygon_solid_angle(ShclipPolygon polygon) {
                          shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, polygon.size)]));
   bool central_apex = !in_open_hemisphere && shclip_dot(vector_area, vector_area) > 0.0;
   vec3 apex = central_apex ? -shclip_normalize(vector_area) : polygon.vertices[0];
-  int first = central_apex ? 0 : 1;
+  // One triangle per edge; with the apex v0 the two edges at v0 give degenerate triangles of
+  // exactly 0 (det = 0), so this is v0's fan (v0, v_i, v_i+1), i = 1 .. n-2.
   float solid_angle = 0.0;
-  for (int i = first; i < polygon.size - first; ++i)  // v0's fan: i = 1 .. n-2; else all n edges
+  for (int i = 0; i < polygon.size; ++i)
     solid_angle += shclip_triangle_solid_angle(apex, polygon.vertices[i],
                                                polygon.vertices[shclip_next_vertex_index(i, polygon.size)]);
   if (solid_angle < 0.0 && !in_open_hemisphere) solid_angle += 4.0 * SHCLIP_PI;

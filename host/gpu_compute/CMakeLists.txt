@@ -90,6 +90,7 @@ string(REPLACE ";" "," tier_list "${SHCLIP_GPU_ORDER_TIERS}")
 add_library(shclip_gpu_compute STATIC
   query_packing.cpp
   gl_compute.cpp
+  vulkan_context.cpp
   vulkan_compute.cpp
   shaders.cpp
   ${generated}/integrate_queries_comp_gl_source.cpp
@@ -100,7 +101,7 @@ target_include_directories(shclip_gpu_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_features(shclip_gpu_compute PUBLIC cxx_std_20)
 target_compile_options(shclip_gpu_compute PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
-set_source_files_properties(vulkan_compute.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+set_source_files_properties(vulkan_context.cpp vulkan_compute.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_compile_definitions(shclip_gpu_compute PUBLIC SHCLIP_GPU_MAX_ORDER=${SHCLIP_GPU_MAX_ORDER}
                            PRIVATE "SHCLIP_GPU_ORDER_TIERS=${tier_list}" "SHCLIP_GPU_VERTEX_TIERS=${vertex_tier_list}")
 # EGL only: GL entry points come from eglGetProcAddress (never link -lGL: toolchain.md).

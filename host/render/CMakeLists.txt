@@ -41,7 +41,7 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/full_screen_triangl
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRenderLightingFragmentSource render_shader_sources)
 
 shclip_add_host_library(shclip_host_render
-  shading_method.cpp light_polygon_triangulation.cpp gl_deferred_renderer.cpp error_heat_map.cpp
+  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp gl_deferred_renderer.cpp error_heat_map.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
 target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh)
@@ -126,8 +126,7 @@ shclip_add_host_library(shclip_host_render_vulkan vulkan_deferred_renderer.cpp v
                         ${vulkan_render_spirv_headers})
 target_include_directories(shclip_host_render_vulkan PRIVATE ${render_generated})
 target_link_libraries(shclip_host_render_vulkan PUBLIC shclip_host_render PRIVATE Vulkan::Vulkan)
-target_compile_definitions(shclip_host_render_vulkan PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets"
-                           ${vulkan_render_brdf_sh_grid})
+target_compile_definitions(shclip_host_render_vulkan PRIVATE ${vulkan_render_brdf_sh_grid})
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
 set_source_files_properties(vulkan_deferred_renderer.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_link_libraries(shclip-render PRIVATE shclip_host_render_vulkan)

@@ -1,7 +1,6 @@
 #include "gl_deferred_renderer.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -12,13 +11,9 @@
 
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
-#include "light_polygon_triangulation.h"
+#include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
-
-#ifndef SHCLIP_ASSETS_DIRECTORY
-#error "SHCLIP_ASSETS_DIRECTORY must name the repository's assets/ folder"
-#endif
 
 // The shaders of host/render/shaders/, includes resolved at build time (CMakeLists.txt).
 namespace shclip::gpu {
@@ -32,16 +27,6 @@ namespace shclip::host {
 namespace {
 
 constexpr int kGbufferTargetCount = 4;
-
-// std430 `struct RenderLight` of shaders/lighting.frag.
-struct alignas(16) PackedLight {
-  float vertices[8][4];
-  float radiance[4];
-  std::int32_t vertex_count;
-  std::int32_t two_sided;
-  std::int32_t padding[2];
-};
-static_assert(sizeof(PackedLight) == 160, "std430 RenderLight is 160 bytes");
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -88,11 +73,8 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   const gpu::GlFunctions& gl = context_->gl();
 
   // The tables first: a missing file fails before any GL work.
-  const std::string assets = SHCLIP_ASSETS_DIRECTORY;
-  const BrdfShTable brdf_table = BrdfShTable::load(
-      options.brdf_sh_table_path.empty() ? assets + "/brdf_sh/ggx_sh_table.bin" : options.brdf_sh_table_path);
-  const LtcTable ltc_table =
-      load_ltc_table(options.ltc_table_path.empty() ? assets + "/ltc/ggx_ltc_64x64.csv" : options.ltc_table_path);
+  const RenderTables tables = load_render_tables(options);
+  const BrdfShTable& brdf_table = tables.brdf_sh_table;
   // brdf_sh_table.glsl's grid macros, from the file's header.
   const BrdfShGrid& grid = brdf_table.grid();
   brdf_sh_defines_ = "#define SHCLIP_BRDF_SH_TABLE_ROUGHNESS_COUNT " + std::to_string(grid.roughness_count) + "\n" +
@@ -104,8 +86,9 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   brdf_sh_order_ = brdf_table.order();
 
   // Meshes: interleaved position + normal, 32-bit indices.
-  const auto upload_mesh = [&](const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
-                               int material_index) {
+  const auto upload_mesh = [&](const InterleavedMesh& interleaved, int material_index) {
+    const std::vector<float>& vertices = interleaved.vertices;
+    const std::vector<std::uint32_t>& indices = interleaved.indices;
     MeshBuffers mesh;
     gl.GenVertexArrays(1, &mesh.vertex_array);
     gl.GenBuffers(1, &mesh.vertex_buffer);
@@ -126,42 +109,14 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     mesh.material_index = material_index;
     return mesh;
   };
-  for (const TriangleMesh& mesh : scene.meshes) {
-    std::vector<float> vertices;
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
-      vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-    }
-    std::vector<std::uint32_t> indices;
-    for (const glm::uvec3& triangle : mesh.triangles) indices.insert(indices.end(), {triangle.x, triangle.y, triangle.z});
-    meshes_.push_back(upload_mesh(vertices, indices, mesh.material_index));
-  }
-  std::vector<PackedLight> packed_lights;
-  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-    const PolygonLight& light = scene.lights[l];
-    std::vector<float> vertices;
-    for (const glm::dvec3& v : light.vertices) {
-      const glm::dvec3 n = light.front_normal;
-      vertices.insert(vertices.end(), {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
-                                       static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
-    }
-    std::vector<std::uint32_t> indices;
-    for (const std::array<int, 3>& triangle : triangulate_polygon_light(light))
-      for (int corner : triangle) indices.push_back(static_cast<std::uint32_t>(corner));
-    lights_.push_back(upload_mesh(vertices, indices, static_cast<int>(l)));
-
-    PackedLight packed{};
-    for (std::size_t k = 0; k < light.vertices.size() && k < 8; ++k)
-      for (int c = 0; c < 3; ++c) packed.vertices[k][c] = static_cast<float>(light.vertices[k][c]);
-    for (int c = 0; c < 3; ++c) packed.radiance[c] = static_cast<float>(light.radiance[c]);
-    packed.vertex_count = static_cast<std::int32_t>(light.vertices.size());
-    packed.two_sided = light.two_sided ? 1 : 0;
-    packed_lights.push_back(packed);
-  }
-  if (packed_lights.empty()) packed_lights.push_back(PackedLight{});  // a buffer needs a size; light_count is 0
+  for (const TriangleMesh& mesh : scene.meshes)
+    meshes_.push_back(upload_mesh(interleave_triangle_mesh(mesh), mesh.material_index));
+  for (std::size_t l = 0; l < scene.lights.size(); ++l)
+    lights_.push_back(upload_mesh(interleave_light_emitter(scene.lights[l]), static_cast<int>(l)));
+  const std::vector<PackedRenderLight> packed_lights = pack_render_lights(scene.lights);
   gl.GenBuffers(1, &light_buffer_);
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, light_buffer_);
-  gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedLight)),
+  gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedRenderLight)),
                 packed_lights.data(), GL_STATIC_DRAW);
   const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
   gl.GenBuffers(1, &brdf_sh_buffer_);
@@ -172,23 +127,13 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
 
   // The LTC table as two 64 x 64 RGBA32F textures, texel (x = roughness index, y = view index)
   // (glsl/shclip/ltc.glsl), bilinear, clamped.
-  std::vector<float> matrix_texels(kLtcTableSize * kLtcTableSize * 4, 0.0f);
-  std::vector<float> albedo_texels(kLtcTableSize * kLtcTableSize * 4, 0.0f);
-  for (const LtcTableCell& cell : ltc_table.cells()) {
-    const std::size_t texel = static_cast<std::size_t>(cell.view_index * kLtcTableSize + cell.roughness_index) * 4;
-    const LtcCoefficients<double>& c = cell.coefficients;
-    const float matrix[4] = {static_cast<float>(c.m00), static_cast<float>(c.m02), static_cast<float>(c.m11),
-                             static_cast<float>(c.m20)};
-    std::copy(matrix, matrix + 4, matrix_texels.begin() + static_cast<std::ptrdiff_t>(texel));
-    albedo_texels[texel] = static_cast<float>(c.magnitude);
-    albedo_texels[texel + 1] = static_cast<float>(c.fresnel);
-  }
+  const std::vector<float> ltc_texels = ltc_texture_texels(tables.ltc_table);
   gl.GenTextures(2, ltc_textures_);
-  const std::vector<float>* ltc_data[2] = {&matrix_texels, &albedo_texels};
+  const float* ltc_data[2] = {ltc_texels.data(), ltc_texels.data() + ltc_texels.size() / 2};
   for (int t = 0; t < 2; ++t) {
     gl.BindTexture(GL_TEXTURE_2D, ltc_textures_[t]);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kLtcTableSize, kLtcTableSize, 0, GL_RGBA, GL_FLOAT,
-                  ltc_data[t]->data());
+                  ltc_data[t]);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -415,10 +360,7 @@ RgbImage GlDeferredRenderer::read_radiance() {
 }
 
 GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int frames) {
-  if (shading_method_uses_order(method) && (order < kMinimumShOrder || order > std::min(kMaximumShOrder, brdf_sh_order_)))
-    throw InvalidInput("order " + std::to_string(order) + " for " + shading_method_name(method) + " (1 to " +
-                       std::to_string(std::min(kMaximumShOrder, brdf_sh_order_)) + ")");
-  if (frames < 1) throw InvalidInput("frame count " + std::to_string(frames) + " (at least 1)");
+  check_render_request(method, order, frames, brdf_sh_order_);
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();
   GlRenderResult result;
@@ -485,13 +427,7 @@ GpuGBuffer GlDeferredRenderer::render_gbuffer() {
   gbuffer.width = width_;
   gbuffer.height = height_;
   const std::size_t pixels = position.size() / 4;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    const int kind = static_cast<int>(position[p * 4 + 3] + 0.5f);
-    gbuffer.kind.push_back(static_cast<GpuPixelKind>(std::clamp(kind, 0, 2)));
-    gbuffer.position.emplace_back(position[p * 4], position[p * 4 + 1], position[p * 4 + 2]);
-    gbuffer.normal.emplace_back(normal[p * 4], normal[p * 4 + 1], normal[p * 4 + 2]);
-    gbuffer.material_index.push_back(kind == 1 ? static_cast<int>(normal[p * 4 + 3] + 0.5f) : -1);
-  }
+  for (std::size_t p = 0; p < pixels; ++p) append_gbuffer_pixel(gbuffer, &position[p * 4], &normal[p * 4]);
   return gbuffer;
 }
 

@@ -31,14 +31,14 @@
 #include <gtest/gtest.h>
 
 #include "gbuffer.h"
-#include "gltf_scene_loader.h"
 #include "reference_renderer.h"
+#include "render_test_support.h"
 #include "shclip/errors.h"
 
 namespace shclip::host {
 namespace {
 
-constexpr int kWidth = 64, kHeight = 36;
+constexpr int kWidth = kTestWidth, kHeight = kTestHeight;
 constexpr std::size_t kPixels = static_cast<std::size_t>(kWidth) * kHeight;
 
 struct SharedState {
@@ -55,14 +55,9 @@ SharedState& shared(const std::string& scene_file = "room_spheres.gltf") {
   std::unique_ptr<SharedState>& state = states[scene_file];
   if (!state) {
     state = std::make_unique<SharedState>();
-    state->scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/" + scene_file).scene;
+    state->scene = load_test_scene(scene_file);
     state->reference = render_reference(state->scene, render_gbuffer(state->scene, kWidth, kHeight));
-    try {
-      state->renderer = std::make_unique<GlDeferredRenderer>(state->scene, kWidth, kHeight);
-      state->gpu_gbuffer = state->renderer->render_gbuffer();
-    } catch (const std::exception& error) {
-      state->renderer_error = error.what();
-    }
+    state->renderer = make_test_renderer<GlDeferredRenderer>(state->scene, state->renderer_error, &state->gpu_gbuffer);
   }
   return *state;
 }

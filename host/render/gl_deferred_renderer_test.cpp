@@ -17,14 +17,14 @@
 #include <gtest/gtest.h>
 
 #include "gbuffer.h"
-#include "gltf_scene_loader.h"
 #include "reference_renderer.h"
+#include "render_test_support.h"
 #include "shclip/errors.h"
 
 namespace shclip::host {
 namespace {
 
-constexpr int kWidth = 64, kHeight = 36;
+constexpr int kWidth = kTestWidth, kHeight = kTestHeight;
 
 struct SharedState {
   Scene scene;
@@ -41,14 +41,10 @@ SharedState& shared(const std::string& scene_file = "room_spheres.gltf") {
   std::unique_ptr<SharedState>& state = states[scene_file];
   if (!state) {
     state = std::make_unique<SharedState>();
-    state->scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/" + scene_file).scene;
+    state->scene = load_test_scene(scene_file);
     state->cpu_gbuffer = render_gbuffer(state->scene, kWidth, kHeight);
     state->reference = render_reference(state->scene, state->cpu_gbuffer);
-    try {
-      state->renderer = std::make_unique<GlDeferredRenderer>(state->scene, kWidth, kHeight);
-    } catch (const std::exception& error) {
-      state->renderer_error = error.what();
-    }
+    state->renderer = make_test_renderer<GlDeferredRenderer>(state->scene, state->renderer_error);
   }
   return *state;
 }

@@ -145,26 +145,24 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
   return "";
 }
 
-// --backend vulkan: renders with VulkanDeferredRenderer and prints what the OpenGL branch of main
-// prints (the same machine-readable line; the times are Vulkan timestamps).
-shclip::host::RgbImage render_on_vulkan(const shclip::host::Scene& scene, const shclip::host::RenderSize& size,
-                                        shclip::host::ShadingMethod method, int order, int frames, int samples) {
+// The figures of a deferred render (OpenGL or Vulkan: the same lines), after the device line:
+// the method's times, then one machine-readable line (tools/bench, tools/compare_methods): the GPU
+// timer's frame time, median / min / max over the frames, the compile time and the device.
+// cpu_wait names how the CPU clock waited for the GPU, gpu_timer where the GPU times come from.
+void print_render_figures(const shclip::host::GlRenderResult& result, shclip::host::ShadingMethod method, int order,
+                          int frames, int samples, const std::string& device, const char* cpu_wait,
+                          const char* gpu_timer) {
   using namespace shclip::host;
-  VulkanDeferredRenderer renderer(scene, size.width, size.height);
-  std::printf("device: %s\n", renderer.device_description().c_str());
-  std::fflush(stdout);
-  if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(samples);
-  const GlRenderResult result = renderer.render(method, order, frames);
   const std::string order_text =
       shading_method_uses_order(method) ? ", order " + std::to_string(order)
       : method == ShadingMethod::mc
           ? ", " + std::to_string(samples) + " sample(s) per pixel per light per frame, the image the mean of the frames (" +
                 std::to_string(samples * frames) + " per pixel per light)"
           : std::string();
-  std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, fence); "
-              "Vulkan timestamps: frame %.2f ms, lighting pass %.2f ms\n",
+  std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, %s); "
+              "%s: frame %.2f ms, lighting pass %.2f ms\n",
               shading_method_name(method), order_text.c_str(), result.compile_seconds, frames,
-              result.median_wall_milliseconds(), result.median_frame_milliseconds(),
+              result.median_wall_milliseconds(), cpu_wait, gpu_timer, result.median_frame_milliseconds(),
               result.median_lighting_milliseconds());
   double fastest = result.frames.front().frame_milliseconds, slowest = fastest;
   for (const GlFrameTimes& frame : result.frames) {
@@ -172,9 +170,7 @@ shclip::host::RgbImage render_on_vulkan(const shclip::host::Scene& scene, const 
     slowest = std::max(slowest, frame.frame_milliseconds);
   }
   std::printf("frame_ms_median=%.4f frame_ms_min=%.4f frame_ms_max=%.4f compile_s=%.3f device=%s\n",
-              result.median_frame_milliseconds(), fastest, slowest, result.compile_seconds,
-              renderer.device_description().c_str());
-  return result.radiance;
+              result.median_frame_milliseconds(), fastest, slowest, result.compile_seconds, device.c_str());
 }
 
 void write_image(const std::string& path, const shclip::host::RgbImage& image, bool display_referred) {
@@ -248,40 +244,25 @@ int main(int argc, char** argv) {
                   "estimate %.3g\n",
                   1e3 * seconds, render.max_error_estimate);
       image = std::move(render.radiance);
-    } else if (arguments.backend == "vulkan") {
-      const ShadingMethod method =
-          *parse_shading_method(arguments.method == "diff" ? arguments.diff_of : arguments.method);
-      image = render_on_vulkan(scene, size, method, arguments.order, arguments.frames, arguments.samples);
     } else {
       const ShadingMethod method =
           *parse_shading_method(arguments.method == "diff" ? arguments.diff_of : arguments.method);
-      GlDeferredRenderer renderer(scene, size.width, size.height);
-      std::printf("device: %s\n", renderer.device_description().c_str());
-      std::fflush(stdout);
-      if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(arguments.samples);
-      const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
-      const std::string order_text =
-          shading_method_uses_order(method) ? ", order " + std::to_string(arguments.order)
-          : method == ShadingMethod::mc
-              ? ", " + std::to_string(arguments.samples) + " sample(s) per pixel per light per frame, the image the mean "
-                "of the frames (" + std::to_string(arguments.samples * arguments.frames) + " per pixel per light)"
-              : std::string();
-      std::printf("method %s%s: shader compile %.2f s; %d frame(s): median %.2f ms per frame (CPU clock, glFinish); "
-                  "GL timer queries: frame %.2f ms, lighting pass %.2f ms\n",
-                  shading_method_name(method), order_text.c_str(), result.compile_seconds, arguments.frames,
-                  result.median_wall_milliseconds(), result.median_frame_milliseconds(),
-                  result.median_lighting_milliseconds());
-      // One machine-readable line (tools/bench, tools/compare_methods): the GL timer query's frame
-      // time, median / min / max over the frames, the compile time and the device.
-      double fastest = result.frames.front().frame_milliseconds, slowest = fastest;
-      for (const GlFrameTimes& frame : result.frames) {
-        fastest = std::min(fastest, frame.frame_milliseconds);
-        slowest = std::max(slowest, frame.frame_milliseconds);
+      const auto render = [&](auto& renderer, const char* cpu_wait, const char* gpu_timer) {
+        std::printf("device: %s\n", renderer.device_description().c_str());
+        std::fflush(stdout);
+        if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(arguments.samples);
+        const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
+        print_render_figures(result, method, arguments.order, arguments.frames, arguments.samples,
+                             renderer.device_description(), cpu_wait, gpu_timer);
+        return result.radiance;
+      };
+      if (arguments.backend == "vulkan") {
+        VulkanDeferredRenderer renderer(scene, size.width, size.height);
+        image = render(renderer, "fence", "Vulkan timestamps");
+      } else {
+        GlDeferredRenderer renderer(scene, size.width, size.height);
+        image = render(renderer, "glFinish", "GL timer queries");
       }
-      std::printf("frame_ms_median=%.4f frame_ms_min=%.4f frame_ms_max=%.4f compile_s=%.3f device=%s\n",
-                  result.median_frame_milliseconds(), fastest, slowest, result.compile_seconds,
-                  renderer.device_description().c_str());
-      image = result.radiance;
     }
 
     if (reference) print_comparison(image, *reference, arguments.reference);

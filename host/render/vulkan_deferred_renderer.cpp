@@ -1,17 +1,14 @@
 #include "vulkan_deferred_renderer.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
 #include <vulkan/vulkan.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -20,14 +17,12 @@
 #include <glm/mat4x4.hpp>
 
 #include "brdf_sh_table.h"
-#include "light_polygon_triangulation.h"
+#include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
+#include "vulkan_context.h"
 #include "vulkan_render_shaders.h"
 
-#ifndef SHCLIP_ASSETS_DIRECTORY
-#error "SHCLIP_ASSETS_DIRECTORY must name the repository's assets/ folder"
-#endif
 #ifndef SHCLIP_BRDF_SH_TABLE_ROUGHNESS_COUNT
 #error "the BRDF SH grid the SPIR-V was compiled for must be defined (CMakeLists.txt: vulkan_render_brdf_sh_grid)"
 #endif
@@ -38,16 +33,6 @@ namespace {
 constexpr int kGbufferTargetCount = 4;
 constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-
-// std430 `struct RenderLight` of shaders/lighting.frag (as GlDeferredRenderer packs it).
-struct alignas(16) PackedLight {
-  float vertices[8][4];
-  float radiance[4];
-  std::int32_t vertex_count;
-  std::int32_t two_sided;
-  std::int32_t padding[2];
-};
-static_assert(sizeof(PackedLight) == 160, "std430 RenderLight is 160 bytes");
 
 // The push-constant block GbufferParameters of gbuffer.vert/.frag (std430).
 struct GbufferPushConstants {
@@ -74,30 +59,7 @@ struct LightingPushConstants {
 };
 static_assert(sizeof(LightingPushConstants) == 28);
 
-std::string vk_result_text(VkResult result) { return "VkResult " + std::to_string(static_cast<int>(result)); }
-
-void check(VkResult result, const char* what) {
-  if (result != VK_SUCCESS)
-    throw std::runtime_error(std::string("Vulkan: ") + what + " failed (" + vk_result_text(result) + ")");
-}
-
-// The loader complains on stderr when XDG_RUNTIME_DIR is unset; give it a private directory.
-void ensure_runtime_dir() {
-  if (std::getenv("XDG_RUNTIME_DIR")) return;
-  const std::string dir = "/tmp/shclip-xdg-runtime-" + std::to_string(getuid());
-  mkdir(dir.c_str(), 0700);
-  setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
-}
-
-int device_rank(VkPhysicalDeviceType type) {
-  switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;  // lavapipe
-    default: return 4;
-  }
-}
+using gpu::check_vulkan;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -115,12 +77,7 @@ std::string lighting_module_name(ShadingMethod method, int order) {
   }
 }
 
-struct Buffer {
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  void* mapped = nullptr;
-  VkDeviceSize size = 0;
-};
+using Buffer = gpu::VulkanBuffer;
 
 struct Image {
   VkImage image = VK_NULL_HANDLE;
@@ -141,17 +98,12 @@ struct VulkanDeferredRenderer::Implementation {
   int width = 0, height = 0;
   std::string description;
 
-  VkInstance instance = VK_NULL_HANDLE;
-  VkPhysicalDevice physical_device = VK_NULL_HANDLE;
-  std::uint32_t queue_family = 0;
-  VkDevice device = VK_NULL_HANDLE;
-  VkQueue queue = VK_NULL_HANDLE;
+  std::unique_ptr<gpu::VulkanContext> context;
+  VkDevice device = VK_NULL_HANDLE;  // context->device()
   bool depth_clip_control = false;  // VK_EXT_depth_clip_control enabled: OpenGL's [-1, 1] depth
   double timestamp_period_nanoseconds = 1;
 
-  VkCommandPool command_pool = VK_NULL_HANDLE;
-  VkCommandBuffer command_buffer = VK_NULL_HANDLE;
-  VkFence fence = VK_NULL_HANDLE;
+  gpu::VulkanCommands commands;
   VkQueryPool query_pool = VK_NULL_HANDLE;
 
   // Two radiance targets: mc's ping-pong (frame k writes target k % 2 and reads the other's
@@ -204,21 +156,11 @@ struct VulkanDeferredRenderer::Implementation {
       release(brdf_sh_buffer);
       release(staging);
       if (query_pool) vkDestroyQueryPool(device, query_pool, nullptr);
-      if (fence) vkDestroyFence(device, fence, nullptr);
-      if (command_pool) vkDestroyCommandPool(device, command_pool, nullptr);
-      vkDestroyDevice(device, nullptr);
+      context->destroy(commands);
     }
-    if (instance) vkDestroyInstance(instance, nullptr);
   }
 
-  void release(Buffer& b) {
-    if (b.memory) {
-      if (b.mapped) vkUnmapMemory(device, b.memory);
-      vkFreeMemory(device, b.memory, nullptr);
-    }
-    if (b.buffer) vkDestroyBuffer(device, b.buffer, nullptr);
-    b = Buffer{};
-  }
+  void release(Buffer& b) { context->destroy(b); }
   void release(Image& image) {
     if (image.view) vkDestroyImageView(device, image.view, nullptr);
     if (image.image) vkDestroyImage(device, image.image, nullptr);
@@ -227,51 +169,15 @@ struct VulkanDeferredRenderer::Implementation {
   }
 
   void create_device() {
-    ensure_runtime_dir();
-    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-    app.pApplicationName = "shclip-render";
-    app.apiVersion = VK_API_VERSION_1_1;
-    VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-    instance_info.pApplicationInfo = &app;
-    const VkResult result = vkCreateInstance(&instance_info, nullptr, &instance);
-    if (result != VK_SUCCESS) {
-      instance = VK_NULL_HANDLE;
-      throw std::runtime_error("no Vulkan 1.1 instance (vkCreateInstance: " + vk_result_text(result) +
-                               "; is a Vulkan driver installed? Debian: mesa-vulkan-drivers)");
-    }
-    std::uint32_t count = 0;
-    vkEnumeratePhysicalDevices(instance, &count, nullptr);
-    std::vector<VkPhysicalDevice> devices(count);
-    if (count) vkEnumeratePhysicalDevices(instance, &count, devices.data());
-    int best_rank = 99;
-    for (VkPhysicalDevice candidate : devices) {
-      VkPhysicalDeviceProperties properties;
-      vkGetPhysicalDeviceProperties(candidate, &properties);
-      if (properties.apiVersion < VK_API_VERSION_1_1) continue;
-      std::uint32_t family_count = 0;
-      vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, nullptr);
-      std::vector<VkQueueFamilyProperties> families(family_count);
-      vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, families.data());
-      int family = -1;
-      for (std::uint32_t f = 0; f < family_count; ++f)
-        if ((families[f].queueFlags & VK_QUEUE_GRAPHICS_BIT) && families[f].timestampValidBits > 0) {
-          family = static_cast<int>(f);
-          break;
-        }
-      if (family < 0) continue;
-      const int rank = device_rank(properties.deviceType);
-      if (rank >= best_rank) continue;
-      best_rank = rank;
-      physical_device = candidate;
-      queue_family = static_cast<std::uint32_t>(family);
-      timestamp_period_nanoseconds = properties.limits.timestampPeriod;
-      description = "Vulkan " + std::to_string(VK_API_VERSION_MAJOR(properties.apiVersion)) + "." +
-                    std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) + "." +
-                    std::to_string(VK_API_VERSION_PATCH(properties.apiVersion)) + " on " + properties.deviceName;
-    }
-    if (!physical_device)
-      throw std::runtime_error("no Vulkan 1.1 device with a graphics queue and timestamps (" + std::to_string(count) +
-                               " physical devices; lavapipe: Debian mesa-vulkan-drivers)");
+    context = std::make_unique<gpu::VulkanContext>(
+        "shclip-render",
+        [](const VkQueueFamilyProperties& family) {
+          return (family.queueFlags & VK_QUEUE_GRAPHICS_BIT) && family.timestampValidBits > 0;
+        },
+        "a graphics queue and timestamps");
+    const VkPhysicalDevice physical_device = context->physical_device();
+    timestamp_period_nanoseconds = context->physical_device_properties().limits.timestampPeriod;
+    description = context->description();
 
     // VK_EXT_depth_clip_control, where offered: clip-space z in [-1, 1] as in OpenGL.
     std::uint32_t extension_count = 0;
@@ -298,73 +204,23 @@ struct VulkanDeferredRenderer::Implementation {
       throw std::runtime_error("Vulkan: " + description +
                                " cannot render to and linearly filter R32G32B32A32_SFLOAT images");
 
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    queue_info.queueFamilyIndex = queue_family;
-    queue_info.queueCount = 1;
-    queue_info.pQueuePriorities = &priority;
-    VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    device_info.queueCreateInfoCount = 1;
-    device_info.pQueueCreateInfos = &queue_info;
-    const char* extension_names[] = {VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME};
     VkPhysicalDeviceDepthClipControlFeaturesEXT enabled_clip_control{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
-    if (depth_clip_control) {
-      enabled_clip_control.depthClipControl = VK_TRUE;
-      device_info.pNext = &enabled_clip_control;
-      device_info.enabledExtensionCount = 1;
-      device_info.ppEnabledExtensionNames = extension_names;
-    }
-    check(vkCreateDevice(physical_device, &device_info, nullptr, &device), "vkCreateDevice");
-    vkGetDeviceQueue(device, queue_family, 0, &queue);
+    enabled_clip_control.depthClipControl = VK_TRUE;
+    if (depth_clip_control) context->create_device(&enabled_clip_control, {VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME});
+    else context->create_device();
+    device = context->device();
 
-    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pool_info.queueFamilyIndex = queue_family;
-    check(vkCreateCommandPool(device, &pool_info, nullptr, &command_pool), "vkCreateCommandPool");
-    VkCommandBufferAllocateInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    command_info.commandPool = command_pool;
-    command_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    command_info.commandBufferCount = 1;
-    check(vkAllocateCommandBuffers(device, &command_info, &command_buffer), "vkAllocateCommandBuffers");
-    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    check(vkCreateFence(device, &fence_info, nullptr, &fence), "vkCreateFence");
+    commands = context->create_commands();
     VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     query_info.queryCount = 3;  // frame start, G-buffer end (= lighting start), lighting end
-    check(vkCreateQueryPool(device, &query_info, nullptr, &query_pool), "vkCreateQueryPool");
-  }
-
-  std::uint32_t memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
-    VkPhysicalDeviceMemoryProperties properties;
-    vkGetPhysicalDeviceMemoryProperties(physical_device, &properties);
-    for (std::uint32_t i = 0; i < properties.memoryTypeCount; ++i)
-      if ((type_bits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
-    throw std::runtime_error("Vulkan: no memory type with properties " + std::to_string(wanted));
+    check_vulkan(vkCreateQueryPool(device, &query_info, nullptr, &query_pool), "vkCreateQueryPool");
   }
 
   // A host-visible, host-coherent buffer, mapped, filled with `data` when given.
   Buffer make_buffer(VkDeviceSize size, VkBufferUsageFlags usage, const void* data = nullptr) {
-    Buffer b;
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = std::max<VkDeviceSize>(size, 16);
-    info.usage = usage;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    check(vkCreateBuffer(device, &info, nullptr, &b.buffer), "vkCreateBuffer");
-    VkMemoryRequirements requirements;
-    vkGetBufferMemoryRequirements(device, b.buffer, &requirements);
-    VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    allocate.allocationSize = requirements.size;
-    const VkMemoryPropertyFlags visible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    try {  // cached memory reads back faster; every implementation has visible + coherent
-      allocate.memoryTypeIndex = memory_type(requirements.memoryTypeBits, visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-    } catch (const std::runtime_error&) {
-      allocate.memoryTypeIndex = memory_type(requirements.memoryTypeBits, visible);
-    }
-    check(vkAllocateMemory(device, &allocate, nullptr, &b.memory), "vkAllocateMemory");
-    check(vkBindBufferMemory(device, b.buffer, b.memory, 0), "vkBindBufferMemory");
-    check(vkMapMemory(device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped), "vkMapMemory");
-    b.size = info.size;
+    Buffer b = context->create_host_visible_buffer(std::max<VkDeviceSize>(size, 16), usage);
     if (data) std::memcpy(b.mapped, data, static_cast<std::size_t>(size));
     return b;
   }
@@ -382,18 +238,11 @@ struct VulkanDeferredRenderer::Implementation {
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    check(vkCreateImage(device, &info, nullptr, &image.image), "vkCreateImage");
+    check_vulkan(vkCreateImage(device, &info, nullptr, &image.image), "vkCreateImage");
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device, image.image, &requirements);
-    VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    allocate.allocationSize = requirements.size;
-    try {
-      allocate.memoryTypeIndex = memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    } catch (const std::runtime_error&) {
-      allocate.memoryTypeIndex = memory_type(requirements.memoryTypeBits, 0);
-    }
-    check(vkAllocateMemory(device, &allocate, nullptr, &image.memory), "vkAllocateMemory");
-    check(vkBindImageMemory(device, image.image, image.memory, 0), "vkBindImageMemory");
+    image.memory = context->allocate_memory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
+    check_vulkan(vkBindImageMemory(device, image.image, image.memory, 0), "vkBindImageMemory");
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image.image;
     view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -401,25 +250,12 @@ struct VulkanDeferredRenderer::Implementation {
     view_info.subresourceRange = {
         format == kDepthFormat ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT) : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT),
         0, 1, 0, 1};
-    check(vkCreateImageView(device, &view_info, nullptr, &image.view), "vkCreateImageView");
+    check_vulkan(vkCreateImageView(device, &view_info, nullptr, &image.view), "vkCreateImageView");
     return image;
   }
 
-  void begin_commands() {
-    check(vkResetCommandBuffer(command_buffer, 0), "vkResetCommandBuffer");
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    check(vkBeginCommandBuffer(command_buffer, &begin), "vkBeginCommandBuffer");
-  }
-  void submit_and_wait() {
-    check(vkEndCommandBuffer(command_buffer), "vkEndCommandBuffer");
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &command_buffer;
-    check(vkResetFences(device, 1, &fence), "vkResetFences");
-    check(vkQueueSubmit(queue, 1, &submit, fence), "vkQueueSubmit");
-    check(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-  }
+  void begin_commands() { context->begin(commands); }
+  void submit_and_wait() { context->submit_and_wait(commands); }
 
   static void image_barrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
                             VkAccessFlags source_access, VkAccessFlags destination_access,
@@ -440,32 +276,22 @@ struct VulkanDeferredRenderer::Implementation {
   // glsl/shclip/ltc.glsl), uploaded through the staging buffer.
   void upload_ltc_table(const LtcTable& ltc_table) {
     const std::size_t texels = static_cast<std::size_t>(kLtcTableSize) * kLtcTableSize;
-    std::vector<float> values(texels * 4 * 2, 0.0f);  // the matrix texture, then the albedo texture
-    for (const LtcTableCell& cell : ltc_table.cells()) {
-      const std::size_t texel = static_cast<std::size_t>(cell.view_index * kLtcTableSize + cell.roughness_index) * 4;
-      const LtcCoefficients<double>& c = cell.coefficients;
-      values[texel] = static_cast<float>(c.m00);
-      values[texel + 1] = static_cast<float>(c.m02);
-      values[texel + 2] = static_cast<float>(c.m11);
-      values[texel + 3] = static_cast<float>(c.m20);
-      values[texels * 4 + texel] = static_cast<float>(c.magnitude);
-      values[texels * 4 + texel + 1] = static_cast<float>(c.fresnel);
-    }
+    const std::vector<float> values = ltc_texture_texels(ltc_table);  // the matrix texture, then the albedo texture
     std::memcpy(staging.mapped, values.data(), values.size() * sizeof(float));
     begin_commands();
     for (int t = 0; t < 2; ++t) {
       ltc_textures[t] = make_image(kLtcTableSize, kLtcTableSize, kColorFormat,
                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-      image_barrier(command_buffer, ltc_textures[t].image, VK_IMAGE_LAYOUT_UNDEFINED,
+      image_barrier(commands.buffer, ltc_textures[t].image, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
       VkBufferImageCopy region{};
       region.bufferOffset = static_cast<VkDeviceSize>(t) * texels * 4 * sizeof(float);
       region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
       region.imageExtent = {static_cast<std::uint32_t>(kLtcTableSize), static_cast<std::uint32_t>(kLtcTableSize), 1};
-      vkCmdCopyBufferToImage(command_buffer, staging.buffer, ltc_textures[t].image,
+      vkCmdCopyBufferToImage(commands.buffer, staging.buffer, ltc_textures[t].image,
                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-      image_barrier(command_buffer, ltc_textures[t].image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+      image_barrier(commands.buffer, ltc_textures[t].image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
     }
@@ -534,7 +360,7 @@ struct VulkanDeferredRenderer::Implementation {
     pass_info.pSubpasses = &subpass;
     pass_info.dependencyCount = 2;
     pass_info.pDependencies = dependencies;
-    check(vkCreateRenderPass(device, &pass_info, nullptr, &gbuffer_pass), "vkCreateRenderPass (G-buffer)");
+    check_vulkan(vkCreateRenderPass(device, &pass_info, nullptr, &gbuffer_pass), "vkCreateRenderPass (G-buffer)");
 
     // Lighting pass: every pixel is written (the full-screen triangle), left for the copy.
     VkAttachmentDescription radiance = attachments[0];
@@ -562,7 +388,7 @@ struct VulkanDeferredRenderer::Implementation {
     pass_info.pAttachments = &radiance;
     pass_info.pSubpasses = &lighting_subpass;
     pass_info.pDependencies = lighting_dependencies;
-    check(vkCreateRenderPass(device, &pass_info, nullptr, &lighting_pass), "vkCreateRenderPass (lighting)");
+    check_vulkan(vkCreateRenderPass(device, &pass_info, nullptr, &lighting_pass), "vkCreateRenderPass (lighting)");
 
     VkImageView gbuffer_views[kGbufferTargetCount + 1];
     for (int i = 0; i < kGbufferTargetCount; ++i) gbuffer_views[i] = gbuffer_targets[i].view;
@@ -574,12 +400,12 @@ struct VulkanDeferredRenderer::Implementation {
     framebuffer_info.width = static_cast<std::uint32_t>(width);
     framebuffer_info.height = static_cast<std::uint32_t>(height);
     framebuffer_info.layers = 1;
-    check(vkCreateFramebuffer(device, &framebuffer_info, nullptr, &gbuffer_framebuffer), "vkCreateFramebuffer");
+    check_vulkan(vkCreateFramebuffer(device, &framebuffer_info, nullptr, &gbuffer_framebuffer), "vkCreateFramebuffer");
     framebuffer_info.renderPass = lighting_pass;
     framebuffer_info.attachmentCount = 1;
     for (int t = 0; t < 2; ++t) {
       framebuffer_info.pAttachments = &radiance_targets[t].view;
-      check(vkCreateFramebuffer(device, &framebuffer_info, nullptr, &lighting_framebuffers[t]), "vkCreateFramebuffer");
+      check_vulkan(vkCreateFramebuffer(device, &framebuffer_info, nullptr, &lighting_framebuffers[t]), "vkCreateFramebuffer");
     }
   }
 
@@ -590,7 +416,7 @@ struct VulkanDeferredRenderer::Implementation {
     info.codeSize = words.size_bytes();
     info.pCode = words.data();
     VkShaderModule module = VK_NULL_HANDLE;
-    check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
+    check_vulkan(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
     return module;
   }
 
@@ -681,7 +507,7 @@ struct VulkanDeferredRenderer::Implementation {
     const VkResult result = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
     vkDestroyShaderModule(device, vertex, nullptr);
     vkDestroyShaderModule(device, fragment, nullptr);
-    check(result, ("vkCreateGraphicsPipelines (" + fragment_name + ")").c_str());
+    check_vulkan(result, ("vkCreateGraphicsPipelines (" + fragment_name + ")").c_str());
     return pipeline;
   }
 
@@ -691,7 +517,7 @@ struct VulkanDeferredRenderer::Implementation {
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &gbuffer_range;
-    check(vkCreatePipelineLayout(device, &layout_info, nullptr, &gbuffer_layout), "vkCreatePipelineLayout");
+    check_vulkan(vkCreatePipelineLayout(device, &layout_info, nullptr, &gbuffer_layout), "vkCreatePipelineLayout");
 
     // lighting.frag under SHCLIP_RENDER_VULKAN: 0 the BRDF SH table, 1 the lights (storage
     // buffers); 2..5 the G-buffer targets, 6, 7 the LTC textures, 8 mc's previous running mean
@@ -707,12 +533,12 @@ struct VulkanDeferredRenderer::Implementation {
     VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set_info.bindingCount = kBindingCount;
     set_info.pBindings = bindings;
-    check(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
+    check_vulkan(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
     VkPushConstantRange lighting_range{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(LightingPushConstants)};
     layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &set_layout;
     layout_info.pPushConstantRanges = &lighting_range;
-    check(vkCreatePipelineLayout(device, &layout_info, nullptr, &lighting_layout), "vkCreatePipelineLayout");
+    check_vulkan(vkCreatePipelineLayout(device, &layout_info, nullptr, &lighting_layout), "vkCreatePipelineLayout");
 
     const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * 2},
                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * (kBindingCount - 2)}};
@@ -720,22 +546,22 @@ struct VulkanDeferredRenderer::Implementation {
     pool_info.maxSets = 2;
     pool_info.poolSizeCount = 2;
     pool_info.pPoolSizes = sizes;
-    check(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool), "vkCreateDescriptorPool");
+    check_vulkan(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool), "vkCreateDescriptorPool");
     VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     allocate.descriptorPool = descriptor_pool;
     const VkDescriptorSetLayout set_layouts[2] = {set_layout, set_layout};
     allocate.descriptorSetCount = 2;
     allocate.pSetLayouts = set_layouts;
-    check(vkAllocateDescriptorSets(device, &allocate, descriptor_sets), "vkAllocateDescriptorSets");
+    check_vulkan(vkAllocateDescriptorSets(device, &allocate, descriptor_sets), "vkAllocateDescriptorSets");
 
     VkSamplerCreateInfo sampler_info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler_info.magFilter = sampler_info.minFilter = VK_FILTER_NEAREST;
     sampler_info.addressModeU = sampler_info.addressModeV = sampler_info.addressModeW =
         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     sampler_info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    check(vkCreateSampler(device, &sampler_info, nullptr, &nearest_sampler), "vkCreateSampler");
+    check_vulkan(vkCreateSampler(device, &sampler_info, nullptr, &nearest_sampler), "vkCreateSampler");
     sampler_info.magFilter = sampler_info.minFilter = VK_FILTER_LINEAR;  // the LTC table: bilinear, clamped
-    check(vkCreateSampler(device, &sampler_info, nullptr, &linear_sampler), "vkCreateSampler");
+    check_vulkan(vkCreateSampler(device, &sampler_info, nullptr, &linear_sampler), "vkCreateSampler");
 
     VkDescriptorBufferInfo buffer_infos[2] = {{brdf_sh_buffer.buffer, 0, VK_WHOLE_SIZE},
                                               {light_buffer.buffer, 0, VK_WHOLE_SIZE}};
@@ -761,8 +587,9 @@ struct VulkanDeferredRenderer::Implementation {
   }
 
   void upload_scene() {
-    const auto upload_mesh = [&](const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
-                                 int index) {
+    const auto upload_mesh = [&](const InterleavedMesh& interleaved, int index) {
+      const std::vector<float>& vertices = interleaved.vertices;
+      const std::vector<std::uint32_t>& indices = interleaved.indices;
       Mesh mesh;
       mesh.vertices = make_buffer(vertices.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices.data());
       mesh.indices =
@@ -771,40 +598,12 @@ struct VulkanDeferredRenderer::Implementation {
       mesh.index = index;
       return mesh;
     };
-    for (const TriangleMesh& mesh : scene.meshes) {
-      std::vector<float> vertices;
-      for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
-        vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-      }
-      std::vector<std::uint32_t> indices;
-      for (const glm::uvec3& triangle : mesh.triangles) indices.insert(indices.end(), {triangle.x, triangle.y, triangle.z});
-      meshes.push_back(upload_mesh(vertices, indices, mesh.material_index));
-    }
-    std::vector<PackedLight> packed_lights;
-    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-      const PolygonLight& light = scene.lights[l];
-      std::vector<float> vertices;
-      for (const glm::dvec3& v : light.vertices) {
-        const glm::dvec3 n = light.front_normal;
-        vertices.insert(vertices.end(), {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
-                                         static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
-      }
-      std::vector<std::uint32_t> indices;
-      for (const std::array<int, 3>& triangle : triangulate_polygon_light(light))
-        for (int corner : triangle) indices.push_back(static_cast<std::uint32_t>(corner));
-      lights.push_back(upload_mesh(vertices, indices, static_cast<int>(l)));
-
-      PackedLight packed{};
-      for (std::size_t k = 0; k < light.vertices.size() && k < 8; ++k)
-        for (int c = 0; c < 3; ++c) packed.vertices[k][c] = static_cast<float>(light.vertices[k][c]);
-      for (int c = 0; c < 3; ++c) packed.radiance[c] = static_cast<float>(light.radiance[c]);
-      packed.vertex_count = static_cast<std::int32_t>(light.vertices.size());
-      packed.two_sided = light.two_sided ? 1 : 0;
-      packed_lights.push_back(packed);
-    }
-    if (packed_lights.empty()) packed_lights.push_back(PackedLight{});  // a buffer needs a size; light_count is 0
-    light_buffer = make_buffer(packed_lights.size() * sizeof(PackedLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    for (const TriangleMesh& mesh : scene.meshes)
+      meshes.push_back(upload_mesh(interleave_triangle_mesh(mesh), mesh.material_index));
+    for (std::size_t l = 0; l < scene.lights.size(); ++l)
+      lights.push_back(upload_mesh(interleave_light_emitter(scene.lights[l]), static_cast<int>(l)));
+    const std::vector<PackedRenderLight> packed_lights = pack_render_lights(scene.lights);
+    light_buffer = make_buffer(packed_lights.size() * sizeof(PackedRenderLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                packed_lights.data());
 
     // The camera's OpenGL matrices (host/scene/camera.h), as GlDeferredRenderer; without
@@ -831,17 +630,17 @@ struct VulkanDeferredRenderer::Implementation {
     begin.renderArea = {{0, 0}, {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)}};
     begin.clearValueCount = kGbufferTargetCount + 1;
     begin.pClearValues = clears;
-    vkCmdBeginRenderPass(command_buffer, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBeginRenderPass(commands.buffer, &begin, VK_SUBPASS_CONTENTS_INLINE);
     GbufferPushConstants constants{};
     std::memcpy(constants.view_projection, &view_projection[0][0], sizeof constants.view_projection);
     const auto draw = [&](const Mesh& mesh, bool cull) {
-      vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, cull ? gbuffer_culled : gbuffer_unculled);
-      vkCmdPushConstants(command_buffer, gbuffer_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+      vkCmdBindPipeline(commands.buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, cull ? gbuffer_culled : gbuffer_unculled);
+      vkCmdPushConstants(commands.buffer, gbuffer_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                          sizeof constants, &constants);
       const VkDeviceSize offset = 0;
-      vkCmdBindVertexBuffers(command_buffer, 0, 1, &mesh.vertices.buffer, &offset);
-      vkCmdBindIndexBuffer(command_buffer, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(command_buffer, mesh.index_count, 1, 0, 0, 0);
+      vkCmdBindVertexBuffers(commands.buffer, 0, 1, &mesh.vertices.buffer, &offset);
+      vkCmdBindIndexBuffer(commands.buffer, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(commands.buffer, mesh.index_count, 1, 0, 0, 0);
     };
     constants.pixel_kind = static_cast<std::int32_t>(GpuPixelKind::surface);
     for (const Mesh& mesh : meshes) {
@@ -868,7 +667,7 @@ struct VulkanDeferredRenderer::Implementation {
       for (int c = 0; c < 3; ++c) constants.diffuse_color[c] = static_cast<float>(light.radiance[c]);
       draw(mesh, !light.two_sided);
     }
-    vkCmdEndRenderPass(command_buffer);
+    vkCmdEndRenderPass(commands.buffer);
   }
 
   // The lighting pass into radiance target `target` (descriptor set `target`: its history is the
@@ -878,9 +677,9 @@ struct VulkanDeferredRenderer::Implementation {
     begin.renderPass = lighting_pass;
     begin.framebuffer = lighting_framebuffers[target];
     begin.renderArea = {{0, 0}, {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)}};
-    vkCmdBeginRenderPass(command_buffer, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, lighting_layout, 0, 1,
+    vkCmdBeginRenderPass(commands.buffer, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(commands.buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(commands.buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, lighting_layout, 0, 1,
                             &descriptor_sets[target], 0, nullptr);
     LightingPushConstants constants{};
     const glm::dvec3 eye = scene.camera.position();
@@ -889,9 +688,9 @@ struct VulkanDeferredRenderer::Implementation {
     constants.mc_frame_index = monte_carlo_frame;
     constants.mc_first_frame = monte_carlo_first_frame;
     constants.mc_samples_per_frame = monte_carlo_samples_per_frame;
-    vkCmdPushConstants(command_buffer, lighting_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants, &constants);
-    vkCmdDraw(command_buffer, 3, 1, 0, 0);
-    vkCmdEndRenderPass(command_buffer);
+    vkCmdPushConstants(commands.buffer, lighting_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants, &constants);
+    vkCmdDraw(commands.buffer, 3, 1, 0, 0);
+    vkCmdEndRenderPass(commands.buffer);
   }
 
   // Copies width x height RGBA float texels of `image` (in TRANSFER_SRC layout) to the staging
@@ -901,13 +700,13 @@ struct VulkanDeferredRenderer::Implementation {
     region.bufferOffset = offset;
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height), 1};
-    vkCmdCopyImageToBuffer(command_buffer, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
+    vkCmdCopyImageToBuffer(commands.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
   }
   void record_staging_to_host() {
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(command_buffer, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
+    vkCmdPipelineBarrier(commands.buffer, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
                          nullptr, 0, nullptr);
   }
   const float* staging_floats(std::size_t offset_bytes = 0) const {
@@ -939,12 +738,9 @@ VulkanDeferredRenderer::VulkanDeferredRenderer(const Scene& scene, int width, in
                        " (both must be positive)");
   // The tables first: a missing file or a grid the SPIR-V was not compiled for fails before any
   // Vulkan work.
-  const std::string assets = SHCLIP_ASSETS_DIRECTORY;
-  const std::string brdf_path =
-      options.brdf_sh_table_path.empty() ? assets + "/brdf_sh/ggx_sh_table.bin" : options.brdf_sh_table_path;
-  const BrdfShTable brdf_table = BrdfShTable::load(brdf_path);
-  const LtcTable ltc_table =
-      load_ltc_table(options.ltc_table_path.empty() ? assets + "/ltc/ggx_ltc_64x64.csv" : options.ltc_table_path);
+  const RenderTables tables = load_render_tables(options);
+  const std::string& brdf_path = tables.brdf_sh_table_path;
+  const BrdfShTable& brdf_table = tables.brdf_sh_table;
   const BrdfShGrid& grid = brdf_table.grid();
   if (grid.roughness_count != SHCLIP_BRDF_SH_TABLE_ROUGHNESS_COUNT || grid.view_count != SHCLIP_BRDF_SH_TABLE_VIEW_COUNT ||
       brdf_table.order() != SHCLIP_BRDF_SH_TABLE_ORDER ||
@@ -966,7 +762,7 @@ VulkanDeferredRenderer::VulkanDeferredRenderer(const Scene& scene, int width, in
   vk.staging = vk.make_buffer(std::max<VkDeviceSize>(2 * target_bytes, 2 * kLtcTableSize * kLtcTableSize * 4 * sizeof(float)),
                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   vk.upload_scene();
-  vk.upload_ltc_table(ltc_table);
+  vk.upload_ltc_table(tables.ltc_table);
   vk.create_targets_and_passes();
   vk.create_layouts_and_descriptors();
   vk.gbuffer_culled = vk.make_pipeline("gbuffer.vert", "gbuffer.frag", true, true);
@@ -979,11 +775,7 @@ const std::string& VulkanDeferredRenderer::device_description() const { return i
 
 GlRenderResult VulkanDeferredRenderer::render(ShadingMethod method, int order, int frames) {
   Implementation& vk = *implementation_;
-  const int maximum_order = std::min(kMaximumShOrder, vk.brdf_sh_order);
-  if (shading_method_uses_order(method) && (order < kMinimumShOrder || order > maximum_order))
-    throw InvalidInput("order " + std::to_string(order) + " for " + shading_method_name(method) + " (1 to " +
-                       std::to_string(maximum_order) + ")");
-  if (frames < 1) throw InvalidInput("frame count " + std::to_string(frames) + " (at least 1)");
+  check_render_request(method, order, frames, vk.brdf_sh_order);
 
   GlRenderResult result;
   const bool new_variant = !vk.lighting_pipelines.count({method, shading_method_uses_order(method) ? order : 0});
@@ -995,20 +787,20 @@ GlRenderResult VulkanDeferredRenderer::render(ShadingMethod method, int order, i
   const auto record_passes = [&](int frame, bool timed) {
     const int target = progressive ? frame % 2 : 0;
     if (timed) {
-      vkCmdResetQueryPool(vk.command_buffer, vk.query_pool, 0, 3);
-      vkCmdWriteTimestamp(vk.command_buffer, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, vk.query_pool, 0);
+      vkCmdResetQueryPool(vk.commands.buffer, vk.query_pool, 0, 3);
+      vkCmdWriteTimestamp(vk.commands.buffer, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, vk.query_pool, 0);
     }
     if (progressive)
       Implementation::image_barrier(
-          vk.command_buffer, vk.radiance_targets[1 - target].image,
+          vk.commands.buffer, vk.radiance_targets[1 - target].image,
           frame > 0 ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
           VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
     vk.record_gbuffer();
-    if (timed) vkCmdWriteTimestamp(vk.command_buffer, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, vk.query_pool, 1);
+    if (timed) vkCmdWriteTimestamp(vk.commands.buffer, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, vk.query_pool, 1);
     vk.record_lighting(pipeline, target, frame);
-    if (timed) vkCmdWriteTimestamp(vk.command_buffer, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, vk.query_pool, 2);
+    if (timed) vkCmdWriteTimestamp(vk.commands.buffer, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, vk.query_pool, 2);
   };
   if (new_variant) {  // untimed: a driver may finish compiling at the first draw
     const auto start = std::chrono::steady_clock::now();
@@ -1023,7 +815,7 @@ GlRenderResult VulkanDeferredRenderer::render(ShadingMethod method, int order, i
     record_passes(frame, true);
     vk.submit_and_wait();
     std::uint64_t stamps[3] = {0, 0, 0};
-    check(vkGetQueryPoolResults(vk.device, vk.query_pool, 0, 3, sizeof stamps, stamps, sizeof(std::uint64_t),
+    check_vulkan(vkGetQueryPoolResults(vk.device, vk.query_pool, 0, 3, sizeof stamps, stamps, sizeof(std::uint64_t),
                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
           "vkGetQueryPoolResults");
     GlFrameTimes times;
@@ -1064,13 +856,13 @@ GpuGBuffer VulkanDeferredRenderer::render_gbuffer() {
   vk.begin_commands();
   vk.record_gbuffer();
   for (int i = 0; i < 2; ++i) {  // position + kind, normal + material
-    Implementation::image_barrier(vk.command_buffer, vk.gbuffer_targets[i].image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    Implementation::image_barrier(vk.commands.buffer, vk.gbuffer_targets[i].image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
                                   VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                                   VK_PIPELINE_STAGE_TRANSFER_BIT);
     vk.record_copy_to_staging(vk.gbuffer_targets[i].image, static_cast<VkDeviceSize>(i) * target_bytes);
     // Back to the layout the descriptor set names (the next G-buffer pass starts from UNDEFINED).
-    Implementation::image_barrier(vk.command_buffer, vk.gbuffer_targets[i].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    Implementation::image_barrier(vk.commands.buffer, vk.gbuffer_targets[i].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_READ_BIT, 0,
                                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
   }
@@ -1082,15 +874,8 @@ GpuGBuffer VulkanDeferredRenderer::render_gbuffer() {
   gbuffer.width = vk.width;
   gbuffer.height = vk.height;
   const std::size_t pixels = static_cast<std::size_t>(vk.width) * static_cast<std::size_t>(vk.height);
-  for (std::size_t p = 0; p < pixels; ++p) {
-    const float* position_texel = vk.staging_texel(position, p);
-    const float* normal_texel = vk.staging_texel(normal, p);
-    const int kind = static_cast<int>(position_texel[3] + 0.5f);
-    gbuffer.kind.push_back(static_cast<GpuPixelKind>(std::clamp(kind, 0, 2)));
-    gbuffer.position.emplace_back(position_texel[0], position_texel[1], position_texel[2]);
-    gbuffer.normal.emplace_back(normal_texel[0], normal_texel[1], normal_texel[2]);
-    gbuffer.material_index.push_back(kind == 1 ? static_cast<int>(normal_texel[3] + 0.5f) : -1);
-  }
+  for (std::size_t p = 0; p < pixels; ++p)
+    append_gbuffer_pixel(gbuffer, vk.staging_texel(position, p), vk.staging_texel(normal, p));
   return gbuffer;
 }
 

@@ -22,14 +22,14 @@
 
 #include "gbuffer.h"
 #include "gl_deferred_renderer.h"
-#include "gltf_scene_loader.h"
 #include "reference_renderer.h"
+#include "render_test_support.h"
 #include "shclip/errors.h"
 
 namespace shclip::host {
 namespace {
 
-constexpr int kWidth = 64, kHeight = 36;
+constexpr int kWidth = kTestWidth, kHeight = kTestHeight;
 
 struct SharedState {
   Scene scene;
@@ -55,22 +55,10 @@ SharedState& shared(const std::string& scene_file) {
   std::unique_ptr<SharedState>& state = states[scene_file];
   if (!state) {
     state = std::make_unique<SharedState>();
-    state->scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/" + scene_file).scene;
+    state->scene = load_test_scene(scene_file);
     state->reference = render_reference(state->scene, render_gbuffer(state->scene, kWidth, kHeight));
-    try {
-      state->vulkan = std::make_unique<VulkanDeferredRenderer>(state->scene, kWidth, kHeight);
-      state->vulkan_gbuffer = state->vulkan->render_gbuffer();
-    } catch (const std::exception& error) {
-      state->vulkan_error = error.what();
-      state->vulkan.reset();
-    }
-    try {
-      state->gl = std::make_unique<GlDeferredRenderer>(state->scene, kWidth, kHeight);
-      state->gl_gbuffer = state->gl->render_gbuffer();
-    } catch (const std::exception& error) {
-      state->gl_error = error.what();
-      state->gl.reset();
-    }
+    state->vulkan = make_test_renderer<VulkanDeferredRenderer>(state->scene, state->vulkan_error, &state->vulkan_gbuffer);
+    state->gl = make_test_renderer<GlDeferredRenderer>(state->scene, state->gl_error, &state->gl_gbuffer);
   }
   return *state;
 }

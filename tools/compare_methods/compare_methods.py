@@ -9,7 +9,7 @@ Steps (progress on stderr):
   1. the exact CPU references with shclip-render-reference: the shared GGX BRDF (every method but
      arvo is compared with it) and the Phong BRDF (--brdf phong, arvo's BRDF);
   2. each GPU method with shclip-render --reference: sh at each order, sh-legendre at the
-     largest, ltc, arvo (and mc when the renderer has it); the figures come from the lines
+     largest, ltc, arvo and mc (--mc-frames frames, 1 sample each); the figures come from the lines
      `frame_ms_median=...` and `rmse=... max_error=...` that shclip-render prints;
   3. each method's heat map of |method - reference| (shclip-render --method diff);
   4. OUT/comparison.png (a grid: the reference, then per method its image and heat map, titled
@@ -63,7 +63,8 @@ def main():
     parser.add_argument("--scene", default="assets/scenes/room_spheres.gltf")
     parser.add_argument("--size", default="320x180")
     parser.add_argument("--orders", default="2,5,8", help="SH orders of the sh method (comma-separated)")
-    parser.add_argument("--frames", type=int, default=5)
+    parser.add_argument("--frames", type=int, default=5, help="frames timed per method")
+    parser.add_argument("--mc-frames", type=int, default=64, help="progressive frames of mc (its image is their mean)")
     parser.add_argument("--build", default="build", help="the CMake build tree")
     parser.add_argument("--out", default="out")
     arguments = parser.parse_args()
@@ -94,14 +95,16 @@ def main():
         log(f"reference ({brdf}) in {references[brdf][1]:.1f} s")
 
     # 2. and 3. Every method, then its heat map.
-    methods = [("sh", order) for order in orders] + [("sh-legendre", max(orders)), ("ltc", 0), ("arvo", 0)]
+    methods = [("sh", order) for order in orders] + [("sh-legendre", max(orders)), ("ltc", 0), ("arvo", 0), ("mc", 0)]
     rows = []
     for method, order in methods:
         reference_exr = references["phong" if method == "arvo" else "ggx"][0]
         base = f"{prefix}_{method}" + (f"_order{order}" if order else "")
         common = ["--order", str(order or 1), "--size", arguments.size, "--backend", "gl",
                   "--reference", reference_exr]
-        code, out, err = run([render, arguments.scene, "--method", method, "--frames", str(arguments.frames),
+        # mc's image is the mean of its frames: it gets --mc-frames of them (1 sample each).
+        frames = arguments.mc_frames if method == "mc" else arguments.frames
+        code, out, err = run([render, arguments.scene, "--method", method, "--frames", str(frames),
                               "--out", base + ".png"] + common)
         row = {"method": method, "order": order, "image": base + ".png",
                "reference": "phong" if method == "arvo" else "ggx"}
@@ -111,8 +114,8 @@ def main():
             rows.append(row)
             continue
         row.update(parse_figures(out))
-        code, _, err = run([render, arguments.scene, "--method", "diff", "--diff-of", method, "--frames", "1",
-                            "--out", base + "_diff.png"] + common)
+        code, _, err = run([render, arguments.scene, "--method", "diff", "--diff-of", method, "--frames",
+                            str(frames if method == "mc" else 1), "--out", base + "_diff.png"] + common)
         if code == 0:
             row["heat_map"] = base + "_diff.png"
         rows.append(row)
@@ -128,8 +131,11 @@ def write_table(arguments, name, references, rows):
              f"Made by `tools/compare_methods/compare_methods.py` (scripts/run-main-job.sh) on "
              f"{time.strftime('%Y-%m-%d %H:%M')}; GPU methods on {device}; references on the CPU "
              f"(ggx {references['ggx'][1]:.1f} s, phong {references['phong'][1]:.1f} s).", "",
-             "Times: median frame time over the frames rendered (shclip-render). Error: against the exact "
-             "reference of the same BRDF (arvo: the Phong reference), linear radiance, all pixels and channels.",
+             "Times: median GPU frame time (timer queries) over the frames rendered by shclip-render; mc: per "
+             f"progressive frame (1 sample per pixel per light), its image the mean of {arguments.mc_frames} frames. "
+             "Error: against the exact reference of the same BRDF (arvo: the Phong reference), linear radiance, "
+             "all pixels and channels (silhouette pixels that the rasteriser and the reference's ray caster "
+             "assign differently included).",
              "", "| method | frame time (ms) | vs ltc | RMSE | max error | compared with |",
              "|---|---:|---:|---:|---:|---|"]
     for row in rows:
@@ -158,23 +164,30 @@ def write_figure(arguments, name, references, rows):
         log("matplotlib is missing: no comparison.png (scripts/install-dependencies.sh installs it)")
         return
     shown = [r for r in rows if "error" not in r]
-    columns = 1 + len(shown)
-    figure, axes = plt.subplots(2, columns, figsize=(3.2 * columns, 4.6), squeeze=False)
+    # Panels in reading order: the references, then each method; a grid of two bands, each band an
+    # image row above its heat-map row.
+    panels = [("reference", None)] + [("method", r) for r in shown]
+    columns = (len(panels) + 1) // 2
+    figure, axes = plt.subplots(4, columns, figsize=(3.2 * columns, 8.2), squeeze=False)
     for axis in axes.flat:
         axis.axis("off")
-    axes[0][0].imshow(mpimg.imread(references["ggx"][0][:-4] + ".png"))
-    axes[0][0].set_title("reference (GGX)\nexact, CPU", fontsize=8)
-    axes[1][0].imshow(mpimg.imread(references["phong"][0][:-4] + ".png"))
-    axes[1][0].set_title("reference (Phong)\nfor arvo", fontsize=8)
-    for column, row in enumerate(shown, start=1):
-        axes[0][column].imshow(mpimg.imread(row["image"]))
-        axes[0][column].set_title(f"{method_label(row['method'], row['order'])}\n"
-                                  f"{row.get('frame_ms_median', float('nan')):.1f} ms/frame", fontsize=8)
+    for index, (kind, row) in enumerate(panels):
+        band, column = divmod(index, columns)
+        top, bottom = axes[2 * band][column], axes[2 * band + 1][column]
+        if kind == "reference":
+            top.imshow(mpimg.imread(references["ggx"][0][:-4] + ".png"))
+            top.set_title("reference (GGX)\nexact, CPU", fontsize=8)
+            bottom.imshow(mpimg.imread(references["phong"][0][:-4] + ".png"))
+            bottom.set_title("reference (Phong), for arvo", fontsize=8)
+            continue
+        top.imshow(mpimg.imread(row["image"]))
+        top.set_title(f"{method_label(row['method'], row['order'])}\n"
+                      f"{row.get('frame_ms_median', float('nan')):.1f} ms/frame", fontsize=8)
         if "heat_map" in row:
-            axes[1][column].imshow(mpimg.imread(row["heat_map"]))
-            axes[1][column].set_title(f"|error|, RMSE {row.get('rmse', float('nan')):.3g}", fontsize=8)
+            bottom.imshow(mpimg.imread(row["heat_map"]))
+            bottom.set_title(f"|error| (own scale), RMSE {row.get('rmse', float('nan')):.3g}", fontsize=8)
     device = next((r["device"] for r in rows if "device" in r), "unknown device")
-    figure.suptitle(f"{name} at {arguments.size}: methods (top) and |method - reference| (bottom); {device}",
+    figure.suptitle(f"{name} at {arguments.size}: each method above its |method - reference| heat map; {device}",
                     fontsize=9)
     figure.tight_layout()
     path = os.path.join(arguments.out, "comparison.png")

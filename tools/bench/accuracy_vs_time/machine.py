@@ -1,0 +1,54 @@
+"""The machine a run measured: CPU model, core count, OS (for the report's header)."""
+
+import os
+import platform
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def physical_cores():
+    """Distinct (physical id, core id) pairs in /proc/cpuinfo, or None."""
+    cores, physical, core = set(), None, None
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                key, _, value = line.partition(":")
+                key = key.strip()
+                if key == "physical id":
+                    physical = value.strip()
+                elif key == "core id":
+                    core = value.strip()
+                elif not key and physical is not None and core is not None:
+                    cores.add((physical, core))
+                    physical = core = None
+    except OSError:
+        return None
+    if physical is not None and core is not None:
+        cores.add((physical, core))
+    return len(cores) or None
+
+
+def os_name():
+    try:
+        with open("/etc/os-release", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("PRETTY_NAME="):
+                    return line.split("=", 1)[1].strip().strip('"')
+    except OSError:
+        pass
+    return platform.system()
+
+
+def describe():
+    """{cpu, logical_cpus, physical_cores, os, kernel, python}"""
+    return {"cpu": cpu_model(), "logical_cpus": os.cpu_count(), "physical_cores": physical_cores(),
+            "os": os_name(), "kernel": platform.release(), "python": platform.python_version()}

@@ -1,0 +1,398 @@
+#!/usr/bin/env python3
+"""Writes the accuracy-vs-time report from saved measurements: CSV files, PNG charts and the
+Markdown report that embeds them.
+
+    report.py --cpu-json cpu_benchmark.json --accuracy-table accuracy_table.txt \
+              --gpu-json gpu_runs.json --meta-json run.json --out-dir docs
+
+writes docs/accuracy-vs-time.md and docs/accuracy-vs-time/{*.csv,*.png}. Any input may be missing
+(or --gpu-json may hold {"measured": false, "reason": ...}): its section then says "not measured"
+and the rest is still written. tools/bench/run measures and then calls this; the ctest
+bench_report_canned calls it on the canned inputs in testdata/.
+"""
+
+import argparse
+import csv
+import datetime
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analysis  # noqa: E402
+import machine  # noqa: E402
+import measure_cpu  # noqa: E402
+import plot  # noqa: E402
+from progress import say  # noqa: E402
+
+REPORT_NAME = "accuracy-vs-time"
+PRECISIONS = ["double", "float"]
+METHODS = ["legendre", "zhf"]
+
+ISSUE_TARGETS = """\
+> the paper (Fig. 12, 720p, Intel Iris 6100): LTC 17.1 ms; Arvo 15.8/26.3 ms; the SH method 31.1 ms
+> (multi-lobe BRDF), 27.6 ms (diffuse + multi-lobe emitter), 48.9 ms (multi-lobe BRDF and emitter),
+> i.e. 1.6x to 2.9x LTC. Our aim: `sh` at order 5 within 1.5x of LTC's frame time at lower error than
+> LTC; for roughness >= 0.5 the SH order matching LTC's error at no more than 1.2x LTC's time."""
+
+PAPER_TARGETS = """\
+| source | method | frame time |
+|---|---|---:|
+| paper (Fig. 12, 720p, Intel Iris 6100) | LTC | 17.1 ms |
+| paper | Arvo | 15.8 / 26.3 ms |
+| paper | SH, multi-lobe BRDF | 31.1 ms |
+| paper | SH, diffuse + multi-lobe emitter | 27.6 ms |
+| paper | SH, multi-lobe BRDF and emitter | 48.9 ms |
+| paper | SH / LTC | 1.6x to 2.9x |
+| our aim | `sh` at order 5 | within 1.5x of LTC's frame time, at lower error than LTC |
+| our aim | roughness >= 0.5 | the SH order matching LTC's error at no more than 1.2x LTC's time |
+"""
+
+
+# ---------------------------------------------------------------------------------------------
+# Formatting helpers.
+
+def fmt_us(value):
+    return measure_cpu.summarize_cpu_benchmark.format_us(value)
+
+
+def fmt_ms(value):
+    return "-" if value is None else (f"{value:.1f}" if value >= 10 else f"{value:.2f}")
+
+
+def fmt_ratio(value):
+    return "-" if value is None else f"{value:.2f}x"
+
+
+def fmt_err(value):
+    return "-" if value is None else f"{value:.2e}"
+
+
+def spread_percent(row):
+    """Half the min-max range over the median, in percent."""
+    median = row["time_us_median"]
+    return 0.0 if not median else 50.0 * (row["time_us_max"] - row["time_us_min"]) / median
+
+
+def write_csv(path, rows, columns):
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: ("" if row.get(c) is None else row.get(c)) for c in columns})
+
+
+def relative(path, start):
+    return os.path.relpath(path, start)
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 1: CPU.
+
+def cpu_section(cpu_rows, cpu_reason, accuracy_rows, accuracy_summary, accuracy_reason, report_dir, meta, charts):
+    lines = ["## 1. CPU: one polygon integral, single thread", ""]
+    settings = meta.get("settings", {})
+    if cpu_rows:
+        orders = measure_cpu.orders_in(cpu_rows)
+        note = "" if orders == list(range(1, 41)) else " (a subset of 1..40, to fit the time budget)"
+        lines += [f"`shclip-bench-cpu` (Google Benchmark), CPU time per integral in microseconds, the median of "
+                  f"{settings.get('repetitions', '?')} repetitions of {settings.get('min_time', '?')} s each "
+                  f"(± = half the min-max range over the median). Orders: {', '.join(map(str, orders))}{note}. "
+                  "Cases: `cached` (the SH-to-zonal conversion done once per SH vector, "
+                  "`ZonalHarmonicExpansion::integrate_unguarded`), `uncached` "
+                  "(`integrate_spherical_harmonics_over_polygon`: projection and dot product every call), "
+                  "`lobe_hg` (one Henyey-Greenstein zonal lobe, g = 0.6). Shapes: a 3-vertex and an 8-vertex "
+                  "polygon (tools/bench/README.md).", ""]
+        if "cpu_time" in charts:
+            lines += [f"![time per integral vs N^2]({relative(charts['cpu_time'], report_dir)})", ""]
+        lines += ["Cells marked **+** are runs in which the public API's ZHF guard substituted Legendre "
+                  "(above max_stable_order: 9 in float, 17 in double), labelled `ZHF guard: Legendre` by the "
+                  "benchmark; they time Legendre, not ZHF, and are drawn as crosses, not on the ZHF lines. "
+                  "The `cached` ZHF case times the ZHF route itself at every order. Cells marked * timed the "
+                  "small-polygon rule.", ""]
+        for shape in sorted({r["shape"] for r in cpu_rows}, key=lambda s: (s != "triangle", s)):
+            members = [r for r in cpu_rows if r["shape"] == shape]
+            columns = sorted({(r["method"], r["precision"], r["case"]) for r in members},
+                             key=lambda c: (METHODS.index(c[0]) if c[0] in METHODS else 9,
+                                            PRECISIONS.index(c[1]) if c[1] in PRECISIONS else 9,
+                                            measure_cpu.CASES.index(c[2])))
+            lookup = {(r["method"], r["precision"], r["case"], r["order"]): r for r in members}
+            lines += [f"### {shape}: median us per integral", "",
+                      "| order | N^2 | " + " | ".join("/".join(c) for c in columns) + " |",
+                      "|---:|---:|" + "---:|" * len(columns)]
+            for order in measure_cpu.orders_in(members):
+                cells = []
+                for column in columns:
+                    row = lookup.get(column + (order,))
+                    if row is None:
+                        cells.append("-")
+                        continue
+                    mark = ("+" if row["zhf_guard"] else "") + \
+                           ("*" if measure_cpu.SMALL_POLYGON_LABEL in row["label"] else "")
+                    cells.append(f"{fmt_us(row['time_us_median'])}{mark} ±{spread_percent(row):.0f}%")
+                lines.append(f"| {order} | {order * order} | " + " | ".join(cells) + " |")
+            lines.append("")
+    else:
+        lines += [f"Time per integral: not measured: {cpu_reason}", ""]
+
+    lines += ["### Accuracy per order", ""]
+    if accuracy_rows:
+        lines += [f"`shclip-accuracy-table --polygons {settings.get('polygons', '?')}`: the largest error of each "
+                  "integrator and precision against the ground truth (adaptive quadrature in long double), as "
+                  "a basis integral error over the region's solid angle. Targets: 1e-10 (double), 1e-4 (float). "
+                  "The ZHF errors are those of the ZHF route itself at every order (unguarded, like the `cached` "
+                  "timings); the public API uses Legendre above max_stable_order. The float series stop at the "
+                  f"study's largest float order. {accuracy_summary}", ""]
+        if "error" in charts:
+            lines += [f"![error vs order]({relative(charts['error'], report_dir)})", ""]
+        lines += ["| integrator | precision | orders measured | highest order with every order up to it on target |",
+                  "|---|---|---|---:|"]
+        for method in METHODS:
+            for precision in PRECISIONS:
+                series = sorted((r for r in accuracy_rows if r["method"] == method and r["precision"] == precision),
+                                key=lambda r: r["order"])
+                if not series:
+                    continue
+                good = 0
+                for r in series:
+                    if not r["meets_target"]:
+                        break
+                    good = r["order"]
+                lines.append(f"| {method} | {precision} | {series[0]['order']}..{series[-1]['order']} | "
+                             f"{good if good else 'none'} |")
+        lines.append("")
+        if cpu_rows:
+            lines += cost_of_accuracy_table(cpu_rows, accuracy_rows)
+    else:
+        lines += [f"Accuracy: not measured: {accuracy_reason}", ""]
+    return lines
+
+
+def cost_of_accuracy_table(cpu_rows, accuracy_rows):
+    """Per order: error and cached time on the triangle, for each integrator and precision."""
+    errors = {(r["method"], r["precision"], r["order"]): r["max_error"] for r in accuracy_rows}
+    times = {(r["method"], r["precision"], r["order"]): r for r in cpu_rows
+             if r["shape"] == "triangle" and r["case"] == "cached"}
+    if not times:
+        return []
+    series = [(m, p) for m in METHODS for p in PRECISIONS]
+    lines = ["### What accuracy costs (triangle, cached)", "",
+             "Error from the accuracy table, time from the benchmark, at the orders both measured; "
+             "errors above the target are in bold.", "",
+             "| order | " + " | ".join(f"{m} {p}: error, us" for m, p in series) + " |",
+             "|---:|" + "---:|" * len(series)]
+    for order in sorted({k[2] for k in times}):
+        cells = []
+        for method, precision in series:
+            error = errors.get((method, precision, order))
+            row = times.get((method, precision, order))
+            if error is None and row is None:
+                cells.append("-")
+                continue
+            error_text = "-" if error is None else fmt_err(error)
+            if error is not None and error > measure_cpu.ERROR_TARGETS[precision]:
+                error_text = f"**{error_text}**"
+            time_text = "-" if row is None else fmt_us(row["time_us_median"])
+            cells.append(f"{error_text}, {time_text}")
+        lines.append(f"| {order} | " + " | ".join(cells) + " |")
+    lines.append("")
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+# Sections 2 and 3: GPU.
+
+def gpu_section(gpu, runs, settings):
+    lines = ["## 2. GPU: one frame", ""]
+    if not gpu.get("measured"):
+        lines += [f"not measured: {gpu.get('reason', 'no GPU results')}", ""]
+        return lines
+    error_size = settings.get("error_size", "320x180")
+    lines += [f"`shclip-render --backend gl`, frames per run: {settings.get('frames', '?')}; the median frame time, "
+              "with min-max, and the ratio to LTC's median in the same scene at the same size (absolute times "
+              f"on a shared machine are noisy; the ratios less so). Errors (RMSE and max error per pixel) are "
+              f"against that scene's `reference` render (exact, CPU) at {error_size}; the rows at other sizes "
+              f"show the error measured at {error_size}.", ""]
+    by_group = {}
+    for run in runs:
+        by_group.setdefault((run["scene"], run["size"]), []).append(run)
+    for (scene, size), members in by_group.items():
+        lines += [f"### {scene} at {size}", ""]
+        skipped = [r for r in members if not r.get("ok") and r["reason"].startswith("skipped")]
+        members = [r for r in members if r not in skipped]
+        if members:
+            lines += ["| method | order | frame ms (median) | min-max | x LTC | compile s | RMSE | max error |",
+                      "|---|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in members:
+            if not r.get("ok"):
+                lines.append(f"| {r['method']} | {r['order'] or ''} | failed: {r['reason']} | | | | | |")
+                continue
+            error_note = "" if r.get("error_from") in (None, size) else f" (at {r['error_from']})"
+            lines.append(f"| {r['method']} | {r['order'] or ''} | {fmt_ms(r['frame_ms_median'])} | "
+                         f"{fmt_ms(r['frame_ms_min'])}-{fmt_ms(r['frame_ms_max'])} | "
+                         f"{fmt_ratio(r.get('ltc_time_ratio'))} | {r.get('compile_s', 0):.2f} | "
+                         f"{fmt_err(r.get('rmse'))}{error_note} | {fmt_err(r.get('max_error'))} |")
+        if skipped:
+            names = ", ".join(f"{r['method']} {r['order']}" if r["order"] else r["method"] for r in skipped)
+            lines += ([""] if members else []) + [f"Not measured ({skipped[0]['reason']}): {names}."]
+        lines.append("")
+    failed_references = [r for r in gpu.get("references", []) if not r.get("ok")]
+    for r in failed_references:
+        lines += [f"Reference for {r['scene']} failed: {r['reason']} (no errors for that scene).", ""]
+    return lines
+
+
+def pareto_section(gpu, runs, charts, report_dir):
+    lines = ["## 3. Error against frame time", ""]
+    if not gpu.get("measured"):
+        lines += [f"Pareto chart and answers: not measured: {gpu.get('reason', 'no GPU results')}", ""]
+    else:
+        for key, path in charts.items():
+            if key.startswith("pareto:"):
+                lines += [f"![{key[7:]}]({relative(path, report_dir)})", ""]
+        lines += ["Computed from the runs above, per scene and size (times at that size; errors at the error "
+                  "size):", "",
+                  "| scene | size | method | LTC ms | LTC RMSE | at LTC's frame time | to reach LTC's error | "
+                  "aim: order 5 within 1.5x LTC, lower error |",
+                  "|---|---|---|---:|---:|---|---|---|"]
+        for method in ("sh", "sh-legendre"):
+            for a in analysis.answers(runs, method):
+                lines.append(f"| {a['scene']} | {a['size']} | {method} | {fmt_ms(a['ltc_ms'])} | "
+                             f"{fmt_err(a['ltc_rmse'])} | {a['at_ltc_time']} | {a['to_ltc_error']} | "
+                             + (f"**{a['aim']}**: {a['aim_detail']} |" if method == "sh" else "(aim is for `sh`) |"))
+        lines.append("")
+    lines += ["### Targets", "", "From the issue, verbatim, to compare against:", "", ISSUE_TARGETS, "",
+              "The same as a table:", "", PAPER_TARGETS,
+              "Against this run's data:", "", "| target | status |", "|---|---|"]
+    statuses = [a for a in analysis.answers(runs, "sh")] if gpu.get("measured") else []
+    if statuses:
+        for a in statuses:
+            lines.append(f"| `sh` order 5 within 1.5x LTC at lower error ({a['scene']}, {a['size']}) | "
+                         f"**{a['aim']}**: {a['aim_detail']} |")
+    else:
+        lines.append(f"| `sh` order 5 within 1.5x LTC at lower error | **not measured**: "
+                     f"{gpu.get('reason', 'no GPU results')} |")
+    lines.append("| roughness >= 0.5: the order matching LTC's error at <= 1.2x LTC's time | **not measured**: the "
+                 "renderer reports one RMSE per frame, not per roughness range |")
+    lines.append("")
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+
+def load_json(path):
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--cpu-json", help="shclip-bench-cpu --benchmark_out JSON")
+    parser.add_argument("--accuracy-table", help="shclip-accuracy-table's output")
+    parser.add_argument("--gpu-json", help="measure_gpu.measure()'s result as JSON")
+    parser.add_argument("--meta-json", help="the run's command, date, settings and machine")
+    parser.add_argument("--out-dir", required=True, help="writes OUT/accuracy-vs-time.md and OUT/accuracy-vs-time/")
+    args = parser.parse_args(argv)
+
+    meta = load_json(args.meta_json) if args.meta_json and os.path.isfile(args.meta_json) else {}
+    settings = meta.get("settings", {})
+    report_dir = args.out_dir
+    assets = os.path.join(report_dir, REPORT_NAME)
+    os.makedirs(assets, exist_ok=True)
+
+    cpu_rows, cpu_reason = [], "no benchmark output"
+    if args.cpu_json and os.path.isfile(args.cpu_json):
+        try:
+            cpu_rows = measure_cpu.load_cpu_rows(args.cpu_json)
+        except (SystemExit, ValueError, KeyError) as error:
+            cpu_reason = f"could not read {args.cpu_json}: {error}"
+    elif meta.get("cpu_reason"):
+        cpu_reason = meta["cpu_reason"]
+    accuracy_rows, accuracy_summary, accuracy_reason = [], "", "no accuracy table"
+    if args.accuracy_table and os.path.isfile(args.accuracy_table):
+        with open(args.accuracy_table, encoding="utf-8") as f:
+            try:
+                accuracy_rows, accuracy_summary = measure_cpu.parse_accuracy_table(f.read())
+            except ValueError as error:
+                accuracy_reason = f"could not read {args.accuracy_table}: {error}"
+    elif meta.get("accuracy_reason"):
+        accuracy_reason = meta["accuracy_reason"]
+    gpu = {"measured": False, "reason": meta.get("gpu_reason", "no GPU results")}
+    if args.gpu_json and os.path.isfile(args.gpu_json):
+        gpu = load_json(args.gpu_json)
+    runs = analysis.with_ratios(analysis.borrow_errors(gpu.get("runs", []), settings.get("error_size", "320x180")))
+    failed = [r for r in gpu.get("runs", []) if not r.get("ok")]
+
+    say(f"report: {len(cpu_rows)} CPU rows, {len(accuracy_rows)} accuracy rows, {len(runs)} GPU runs "
+        f"({len(failed)} failed)")
+    write_csv(os.path.join(assets, "cpu_time.csv"), cpu_rows,
+              ["shape", "method", "precision", "case", "order", "coefficients", "time_us_median", "time_us_min",
+               "time_us_max", "repetitions", "zhf_guard", "label"])
+    write_csv(os.path.join(assets, "accuracy.csv"), accuracy_rows,
+              ["order", "method", "precision", "max_error", "target", "meets_target"])
+    gpu_columns = ["scene", "size", "method", "order", "frames", "ok", "frame_ms_median", "frame_ms_min",
+                   "frame_ms_max", "ltc_time_ratio", "compile_s", "rmse", "max_error", "error_from", "device",
+                   "reason", "command"]
+    write_csv(os.path.join(assets, "gpu_frames.csv"), runs + failed, gpu_columns)
+    answer_rows = analysis.answers(runs, "sh") + analysis.answers(runs, "sh-legendre") if gpu.get("measured") else []
+    write_csv(os.path.join(assets, "targets.csv"), answer_rows,
+              ["scene", "size", "method", "ltc_ms", "ltc_rmse", "at_ltc_time", "to_ltc_error", "aim", "aim_detail"])
+
+    charts = {}
+    if plot.available():
+        if cpu_rows:
+            charts["cpu_time"] = os.path.join(assets, "cpu_time_vs_coefficients.png")
+            plot.cpu_time_chart(cpu_rows, charts["cpu_time"])
+        if accuracy_rows:
+            charts["error"] = os.path.join(assets, "error_vs_order.png")
+            plot.error_chart(accuracy_rows, charts["error"])
+        for (scene, size), members in analysis.groups(runs).items():
+            if any(r.get("rmse") is not None for r in members):
+                name = os.path.splitext(scene)[0]
+                path = os.path.join(assets, f"pareto_{name}_{size}.png")
+                error_sizes = sorted({r["error_from"] for r in members if r.get("error_from")})
+                plot.pareto_chart(members, path, f"{scene}: frame time at {size}, RMSE vs reference at "
+                                  f"{', '.join(error_sizes)}",
+                                  f"frame time at {size} (ms, median; bars: min-max)")
+                charts[f"pareto:{scene} {size}"] = path
+        for path in charts.values():
+            say(f"chart: {path}")
+    else:
+        say(f"charts not drawn: {plot.MATPLOTLIB_ERROR}")
+
+    description = meta.get("machine") or machine.describe()
+    devices = sorted({r["device"] for r in runs if r.get("device")})
+    lines = ["# Accuracy vs time", "",
+             f"Generated by `{meta.get('command', 'tools/bench/accuracy_vs_time/report.py')}` on "
+             f"{meta.get('date', datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC'))}"
+             f" in {meta.get('duration_s', 0):.0f} s; every number, table and chart here is that run's output "
+             "(rerun the command to refresh them). Data: "
+             f"[{REPORT_NAME}/]({REPORT_NAME}/) (CSV files; the raw benchmark and renderer output in raw/).", "",
+             f"- Machine: {description.get('cpu')}, {description.get('logical_cpus')} logical CPUs"
+             + (f" ({description.get('physical_cores')} physical cores)" if description.get("physical_cores") else "")
+             + f", {description.get('os')}, Linux {description.get('kernel')}",
+             f"- Device (GPU section): {', '.join(devices) if devices else 'not measured'}",
+             f"- Settings: {json.dumps(settings, sort_keys=True)}" if settings else "- Settings: unknown",
+             f"- Build type: {meta.get('build_type') or 'unknown'}"]
+    for key in ("cpu_command", "accuracy_command"):
+        if meta.get(key):
+            lines.append(f"- `{meta[key]}`")
+    lines.append("")
+    if settings.get("quick"):
+        lines += ["**Quick run** (`--quick`): a smoke test with few orders, polygons and repetitions; the "
+                  "figures are not for comparison.", ""]
+    if not plot.available():
+        lines += [f"Charts not drawn: {plot.MATPLOTLIB_ERROR}.", ""]
+    lines += cpu_section(cpu_rows, cpu_reason, accuracy_rows, accuracy_summary, accuracy_reason, report_dir, meta,
+                         charts)
+    lines += gpu_section(gpu, runs + failed, settings)
+    lines += pareto_section(gpu, runs, charts, report_dir)
+    report = os.path.join(report_dir, REPORT_NAME + ".md")
+    with open(report, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines).rstrip() + "\n")
+    say(f"report: {report}")
+    return report
+
+
+if __name__ == "__main__":
+    main()

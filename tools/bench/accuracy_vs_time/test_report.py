@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Tests of the accuracy-vs-time report (ctest bench_report_canned): the report generator on the
+canned inputs in testdata/ (one order of a real shclip-bench-cpu JSON, a fake accuracy table, fake
+renderer results), the renderer driver against a fake renderer that follows the CLI contract, and
+the "not measured" path."""
+
+import csv
+import json
+import os
+import stat
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import analysis  # noqa: E402
+import measure_gpu  # noqa: E402
+import plot  # noqa: E402
+import report  # noqa: E402
+
+DATA = os.path.join(HERE, "testdata")
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+FAKE_RENDERER = r"""#!/usr/bin/env python3
+import sys
+args = sys.argv[1:]
+value = lambda flag: args[args.index(flag) + 1] if flag in args else None
+method, order = value("--method"), int(value("--order") or 0)
+open(value("--out"), "w").write("fake exr")
+if method == "arvo":
+    print("renderer: arvo crashed"); sys.exit(3)
+ms = {"sh": 2.0 + order, "sh-legendre": 2.5 + order, "ltc": 6.0, "reference": 1000.0}[method]
+print("device: fake")
+print(f"frame_ms_median={ms} frame_ms_min={ms * 0.9} frame_ms_max={ms * 1.2} compile_s=0.1 device=Fake GL 4.5 (test)")
+if value("--reference"):
+    print(f"rmse={0.1 / (1 + order) if method != 'ltc' else 0.03} max_error=0.5")
+"""
+
+
+def read_csv(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+class CannedReport(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="bench_report_test_")
+        cls.out = cls.tmp.name
+        report.main(["--cpu-json", os.path.join(DATA, "cpu_benchmark.json"),
+                     "--accuracy-table", os.path.join(DATA, "accuracy_table.txt"),
+                     "--gpu-json", os.path.join(DATA, "gpu_runs.json"),
+                     "--meta-json", os.path.join(DATA, "run.json"), "--out-dir", cls.out])
+        cls.assets = os.path.join(cls.out, report.REPORT_NAME)
+        with open(os.path.join(cls.out, "accuracy-vs-time.md"), encoding="utf-8") as f:
+            cls.markdown = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_cpu_csv_has_every_benchmark_and_marks_the_zhf_guard(self):
+        rows = read_csv(os.path.join(self.assets, "cpu_time.csv"))
+        self.assertEqual(len(rows), 12)  # 2 methods x 2 precisions x 3 cases, triangle, order 10
+        self.assertEqual({r["order"] for r in rows}, {"10"})
+        guarded = {(r["method"], r["precision"], r["case"]) for r in rows if r["zhf_guard"] == "True"}
+        self.assertEqual(guarded, {("zhf", "float", "uncached"), ("zhf", "float", "lobe_hg")})
+        for r in rows:
+            self.assertLessEqual(float(r["time_us_min"]), float(r["time_us_median"]))
+            self.assertLessEqual(float(r["time_us_median"]), float(r["time_us_max"]))
+
+    def test_accuracy_csv(self):
+        rows = read_csv(os.path.join(self.assets, "accuracy.csv"))
+        self.assertEqual(len(rows), 18)  # 5 double orders x 2 + 4 float orders x 2
+        zhf_float_10 = [r for r in rows if (r["method"], r["precision"], r["order"]) == ("zhf", "float", "10")]
+        self.assertEqual(zhf_float_10[0]["meets_target"], "False")
+
+    def test_gpu_csv_and_ratios(self):
+        rows = read_csv(os.path.join(self.assets, "gpu_frames.csv"))
+        self.assertEqual(len(rows), 13)
+        sh5 = [r for r in rows if r["method"] == "sh" and r["order"] == "5" and r["size"] == "1280x720"][0]
+        self.assertAlmostEqual(float(sh5["ltc_time_ratio"]), 1.2)
+        self.assertEqual(sh5["error_from"], "320x180")  # the 720p row borrows the 320x180 error
+        self.assertIn("canned failure", [r for r in rows if r["ok"] == "False"][0]["reason"])
+
+    def test_charts(self):
+        if not plot.available():
+            self.fail(plot.MATPLOTLIB_ERROR + " (install python3-matplotlib)")
+        for name in ("cpu_time_vs_coefficients.png", "error_vs_order.png", "pareto_room_spheres_320x180.png",
+                     "pareto_room_spheres_1280x720.png"):
+            with open(os.path.join(self.assets, name), "rb") as f:
+                self.assertEqual(f.read(8), PNG_MAGIC, name)
+            self.assertIn(f"({report.REPORT_NAME}/{name})", self.markdown)
+
+    def test_markdown_sections_rows_and_targets(self):
+        md = self.markdown
+        positions = [md.index(h) for h in ("## 1. CPU", "### Accuracy per order", "## 2. GPU", "## 3. Error")]
+        self.assertEqual(positions, sorted(positions))
+        self.assertIn("| 10 | 100 |", md)
+        self.assertIn("+ ±", md)  # a guard-substituted cell is marked
+        self.assertIn("LTC 17.1 ms; Arvo 15.8/26.3 ms", md)
+        self.assertIn("| `sh` order 5 within 1.5x LTC at lower error (room_spheres.gltf, 1280x720) | **met**", md)
+        self.assertIn("Device (GPU section): canned device (not a measurement)", md)
+        self.assertIn("Generated by `canned (bench_report_canned)`", md)
+
+
+class NotMeasured(unittest.TestCase):
+    def test_missing_renderer_gives_a_reason_and_the_report_is_still_written(self):
+        with tempfile.TemporaryDirectory() as out:
+            gpu = measure_gpu.measure(os.path.join(out, "no-such-renderer"), ["a.gltf"], [2], None, "a.gltf",
+                                      "32x18", 1, out)
+            self.assertFalse(gpu["measured"])
+            gpu_json = os.path.join(out, "gpu.json")
+            with open(gpu_json, "w", encoding="utf-8") as f:
+                json.dump(gpu, f)
+            report.main(["--accuracy-table", os.path.join(DATA, "accuracy_table.txt"), "--gpu-json", gpu_json,
+                         "--out-dir", out])
+            with open(os.path.join(out, "accuracy-vs-time.md"), encoding="utf-8") as f:
+                md = f.read()
+            self.assertIn("not measured: the renderer", md)
+            self.assertIn("Time per integral: not measured", md)
+            self.assertIn("| `sh` order 5 within 1.5x LTC at lower error | **not measured**", md)
+
+
+class FakeRenderer(unittest.TestCase):
+    def test_contract_lines_are_parsed_and_failures_kept(self):
+        with tempfile.TemporaryDirectory() as work:
+            binary = os.path.join(work, "shclip-render")
+            with open(binary, "w", encoding="utf-8") as f:
+                f.write(FAKE_RENDERER)
+            os.chmod(binary, os.stat(binary).st_mode | stat.S_IEXEC)
+            gpu = measure_gpu.measure(binary, [os.path.join(work, "scene.gltf")], [2, 5], "64x36", "scene.gltf",
+                                      "32x18", 2, work)
+            self.assertTrue(gpu["measured"], gpu["reason"])
+            runs = gpu["runs"]
+            self.assertEqual(len(runs), 12)  # (2 sh + 2 sh-legendre + ltc + arvo) x 2 sizes
+            sh5 = [r for r in runs if r["method"] == "sh" and r["order"] == 5 and r["size"] == "32x18"][0]
+            self.assertEqual(sh5["frame_ms_median"], 7.0)
+            self.assertAlmostEqual(sh5["rmse"], 0.1 / 6)
+            self.assertEqual(sh5["device"], "Fake GL 4.5 (test)")
+            self.assertIn("--order 5", sh5["command"])
+            arvo = [r for r in runs if r["method"] == "arvo"]
+            self.assertTrue(all(not r["ok"] and "exit status 3" in r["reason"] for r in arvo))
+            # sh order 5: 7 ms / LTC 6 ms = 1.17x, RMSE 0.0167 < 0.03: met; 64x36 borrows the error.
+            answers = analysis.answers(analysis.borrow_errors(runs, "32x18"), "sh")
+            self.assertEqual([a["aim"] for a in answers], ["met", "met"])
+            self.assertIn("order 5 (RMSE 0.0167 <= 0.03): 7.00 ms = 1.17x LTC", answers[0]["to_ltc_error"])
+
+    def test_aim_not_met_when_ltc_is_more_accurate(self):
+        runs = [{"scene": "s", "size": "1x1", "method": "sh", "order": 5, "ok": True, "frame_ms_median": 1.0,
+                 "rmse": 0.2},
+                {"scene": "s", "size": "1x1", "method": "ltc", "order": None, "ok": True, "frame_ms_median": 1.0,
+                 "rmse": 0.1}]
+        answer = analysis.answers(runs, "sh")[0]
+        self.assertEqual(answer["aim"], "not met")
+        self.assertIn("not reached up to order 5", answer["to_ltc_error"])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
