@@ -62,16 +62,18 @@ float shclip_triangle_solid_angle(vec3 a, vec3 b, vec3 c) {
 #define SHCLIP_POLYGON_SOLID_ANGLE
 float shclip_polygon_solid_angle(ShclipPolygon polygon) {
   bool in_open_hemisphere = shclip_lies_in_open_hemisphere(polygon);
+  // The vector area only where it is used (no loop exits early, so the branch costs nothing).
   vec3 vector_area = vec3(0.0);
-  for (int i = 0; i < polygon.size; ++i)
-    vector_area += cross(shclip_normalize(polygon.vertices[i]),
-                         shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, polygon.size)]));
+  if (!in_open_hemisphere) {
+    for (int i = 0; i < polygon.size; ++i)
+      vector_area += cross(shclip_normalize(polygon.vertices[i]),
+                           shclip_normalize(polygon.vertices[shclip_next_vertex_index(i, polygon.size)]));
+  }
   bool central_apex = !in_open_hemisphere && shclip_dot(vector_area, vector_area) > 0.0;
   vec3 apex = central_apex ? -shclip_normalize(vector_area) : polygon.vertices[0];
-  // One triangle per edge; with the apex v0 the two edges at v0 give degenerate triangles of
-  // exactly 0 (det = 0), so this is v0's fan (v0, v_i, v_i+1), i = 1 .. n-2.
+  int first = central_apex ? 0 : 1;  // v0's fan: i = 1 .. n-2; a central apex: all n edges
   float solid_angle = 0.0;
-  for (int i = 0; i < polygon.size; ++i)
+  for (int i = first; i < polygon.size - first; ++i)
     solid_angle += shclip_triangle_solid_angle(apex, polygon.vertices[i],
                                                polygon.vertices[shclip_next_vertex_index(i, polygon.size)]);
   if (solid_angle < 0.0 && !in_open_hemisphere) solid_angle += 4.0 * SHCLIP_PI;
