@@ -9,6 +9,9 @@ packages=(
   glslang-tools
   # host/: glTF scenes, host math, image files
   libtinygltf-dev libglm-dev libopenimageio-dev
+  # OpenImageIO's CMake package names its command-line tools (iconvert, ...) as imported targets and
+  # stops configure when they are missing; the -dev package does not depend on them
+  openimageio-tools
   # the OpenGL (EGL) and Vulkan backends: headers, loaders, and the software drivers llvmpipe and
   # lavapipe that run them on a machine without a GPU
   libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
