@@ -12,6 +12,13 @@
 #ifndef SHCLIP_MAX_ORDER
 #define SHCLIP_MAX_ORDER 8
 #endif
+// Vulkan: the small-polygon rule's loop budget for CPU drivers (SHCLIP_SMALL_POLYGON_LOOP_BUDGET,
+// shclip/small_polygon_cubature.glsl) as specialization constant 0, which the host sets for
+// lavapipe (host/gpu_compute: gpu::cpu_driver_loop_budget); an OpenGL host #defines it instead.
+#if defined(VULKAN) && !defined(SHCLIP_SMALL_POLYGON_LOOP_BUDGET)
+layout(constant_id = 0) const int query_small_polygon_loop_budget = 2147483647;
+#define SHCLIP_SMALL_POLYGON_LOOP_BUDGET query_small_polygon_loop_budget
+#endif
 #include "shclip/shclip.glsl"
 
 #define QUERY_MAX_VERTICES 32

@@ -40,19 +40,19 @@ float shclip_polygon_radius_about_first_vertex(ShclipPolygon polygon) {
 #define SHCLIP_THIN_POLYGON_MAX_CHORD 1.7320508075688772  // sqrt 3: a fan triangle of 120 degrees
 #define SHCLIP_THIN_POLYGON_ERROR_FACTOR 8.0
 #define SHCLIP_THIN_POLYGON_ERROR_LIMIT 1e-5
-// Depth-first bisection keeps one piece per level (plus one); a piece still too long when the
-// stack is full, or when its fan triangle already has 256 pieces, is integrated as it is (a bound
-// on the cost whatever the input).
-#define SHCLIP_THIN_POLYGON_STACK_SIZE 24
+// A piece still too long when two more pending halves would not fit (see the cursor below), or
+// when its fan triangle already has 512 pieces, is integrated as it is (a bound on the cost
+// whatever the input).
 
 // True when the thin-polygon rule applies (C++: thin_polygon_rule_applies, float). The width
 // w = 4 |Omega| / perimeter (chords), Omega summed over the fan triangles as 2 det / den (first-order
 // Van Oosterom-Strackee); a fan triangle of pi or more (den <= 0) or spanning more than 120 degrees
 // (its planar triangle may pass near the centre) rules it out; per fan triangle the pieces its
 // bisection needs, ~2 (L / size) (h / size).
+// shclip_thin_polygon_pieces returns that estimate of the pieces where the rule applies, else -1.
 #ifndef SHCLIP_THIN_POLYGON_RULE_APPLIES
 #define SHCLIP_THIN_POLYGON_RULE_APPLIES
-bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
+float shclip_thin_polygon_pieces(ShclipPolygon polygon, int order) {
   float piece_size = SHCLIP_SMALL_POLYGON_THRESHOLD / float(order + SHCLIP_SMALL_POLYGON_ORDER_OFFSET);
   vec3 apex = shclip_normalize(polygon.vertices[0]);
   float perimeter = 0.0;
@@ -73,8 +73,30 @@ bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
   }
   float width = 4.0 * abs(solid_angle) / perimeter;
   float predicted_error = SHCLIP_THIN_POLYGON_ERROR_FACTOR * SHCLIP_FLOAT_EPSILON / width;
-  return !fat && perimeter > 0.0 && predicted_error > SHCLIP_THIN_POLYGON_ERROR_LIMIT &&
-         pieces <= SHCLIP_THIN_POLYGON_MAX_PIECES;
+  bool applies = !fat && perimeter > 0.0 && predicted_error > SHCLIP_THIN_POLYGON_ERROR_LIMIT &&
+                 pieces <= SHCLIP_THIN_POLYGON_MAX_PIECES;
+  return applies ? pieces : -1.0;
+}
+
+bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
+  return shclip_thin_polygon_pieces(polygon, order) >= 0.0;
+}
+#endif
+
+// SHCLIP_SMALL_POLYGON_LOOP_BUDGET (not defined by default): the most loop iterations one call of
+// the rule may take. For CPU drivers: Mesa's llvmpipe and lavapipe end every loop of a shader
+// invocation once all its loops together have iterated 65535 times (gallivm's
+// LP_MAX_TGSI_LOOP_ITERATIONS, one counter for the whole shader, counted per SIMD group of
+// invocations), and the whole group then computes wrong results without any error. Where it is
+// defined, a polygon whose rule would take more iterations uses the boundary formulas instead (in
+// float they lose ~eps / r on a polygon of angular size r). host/gpu_compute sets it for CPU drivers.
+// Loop iterations of one piece: 36 nodes, each an SH evaluation (zero fill, the m and l loops) and
+// the N^2 sums, plus the walk to the next piece.
+#ifndef SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
+#define SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
+float shclip_small_polygon_piece_loop_iterations(int order) {
+  float node = float(SHCLIP_MAX_COEFFICIENT_COUNT + order * (order + 1) / 2 + order + order * order + 1);
+  return float(SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS) * node + 64.0;
 }
 #endif
 
@@ -87,9 +109,22 @@ int shclip_small_polygon_subdivision_level(ShclipPolygon polygon, int order) {
   if (shclip_polygon_is_empty(polygon)) return -1;
   float radius = shclip_polygon_radius_about_first_vertex(polygon);
   float size = float(order + SHCLIP_SMALL_POLYGON_ORDER_OFFSET) * radius;
-  if (size <= SHCLIP_SMALL_POLYGON_THRESHOLD) return 0;
-  if (size <= 2.0 * SHCLIP_SMALL_POLYGON_THRESHOLD && radius <= SHCLIP_SMALL_POLYGON_SPLIT_MAX_RADIUS) return 1;
-  return shclip_thin_polygon_rule_applies(polygon, order) ? SHCLIP_THIN_POLYGON_LEVEL : -1;
+  int level = -1;
+  float pieces = float(polygon.size - 2);  // fan triangles
+  if (size <= SHCLIP_SMALL_POLYGON_THRESHOLD) {
+    level = 0;
+  } else if (size <= 2.0 * SHCLIP_SMALL_POLYGON_THRESHOLD && radius <= SHCLIP_SMALL_POLYGON_SPLIT_MAX_RADIUS) {
+    level = 1;
+    pieces *= 4.0;
+  } else {
+    float thin_pieces = shclip_thin_polygon_pieces(polygon, order);
+    level = thin_pieces >= 0.0 ? SHCLIP_THIN_POLYGON_LEVEL : -1;
+    pieces = 2.0 * thin_pieces;  // the walk may cut up to twice the estimate
+  }
+#if defined(SHCLIP_SMALL_POLYGON_LOOP_BUDGET)
+  if (pieces * shclip_small_polygon_piece_loop_iterations(order) > float(SHCLIP_SMALL_POLYGON_LOOP_BUDGET)) level = -1;
+#endif
+  return level;
 }
 #endif
 
@@ -183,20 +218,36 @@ ShclipCubatureNode shclip_small_polygon_node(vec3 apex, vec3 edge1, vec3 edge2, 
 // for_each_thin_polygon_node): fan triangle by fan triangle, each whole (level 0), in 4 (level 1),
 // or, at level 2, cut until every piece's longest chord is at most piece_size: a needle (shortest
 // edge <= piece_size / 2) into strips parallel to that edge, a sliver at the foot of its third
-// vertex, a fat piece at the midpoint of its longest edge, depth first.
+// vertex, a fat piece at the midpoint of its longest edge, depth first, in the C++ order.
 // shclip_next_small_polygon_piece returns the cursor moved to the next piece (has_piece false at
 // the end): structs are passed by value, as everywhere in the library.
+//
+// The depth-first walk keeps no stack of pieces (the C++ reference does). The piece being visited
+// is named by its path from the fan triangle: bit d of `path` is 0 for the second half (c, m, b)
+// of the split at depth d, which the C++ stack hands out first, and 1 for the first half
+// (c, a, m). The piece is recomputed by replaying the splits along the path: a split depends on
+// its piece alone, so the replay is exact, and it costs `depth` splits against a piece's 36 SH
+// evaluations. `pending` counts the 0 bits: the halves still to visit, the C++ stack's height.
+// Why no stack: the cursor is passed and returned by value once per piece, and a stack as deep as
+// the C++ one (48 pieces of 6 floats) would be copied with it; without it the cursor is ~30 scalars.
 #ifndef SHCLIP_SMALL_POLYGON_CURSOR
 #define SHCLIP_SMALL_POLYGON_CURSOR
 #define SHCLIP_THIN_POLYGON_MAX_LEAVES 512  // pieces per fan triangle at most (2 x the limit above)
+// A split needs room for two pending halves, as in the C++ reference's 48-entry stack; and the
+// path fits in 30 bits of an int (no C++ counterpart: its pieces shrink long before).
+#define SHCLIP_THIN_POLYGON_MAX_PENDING 48
+#define SHCLIP_THIN_POLYGON_MAX_DEPTH 30
 struct ShclipSmallPolygonCursor {
   int level;
   float piece_size;
   int fan;  // the fan triangle (apex, v_fan, v_fan+1)
   vec3 apex, edge1, edge2;
   float orientation;
-  ShclipSmallPolygonPiece stack[SHCLIP_THIN_POLYGON_STACK_SIZE];
-  int top;
+  int quarter;  // level 1: the next of the four quarters (4: none left)
+  // The depth-first walk (levels 0 and 2): the visited piece's path and depth, the halves pending;
+  // node_open: the visited piece is still to be integrated or cut; walking: a walk is under way.
+  int path, depth, pending;
+  bool node_open, walking;
   int leaves;  // pieces of the current fan triangle handed out so far
   // Strips being handed out: strip_count strips from strip_tip toward the edge strip_a -> strip_b;
   // strip_next is the next piece of the sequence (2 strip_count - 1 pieces).
@@ -216,11 +267,20 @@ ShclipSmallPolygonCursor shclip_begin_small_polygon_pieces(ShclipPolygon polygon
   cursor.edge1 = vec3(0.0);
   cursor.edge2 = vec3(0.0);
   cursor.orientation = 0.0;
-  cursor.top = 0;
+  cursor.quarter = 4;
+  cursor.path = 0;
+  cursor.depth = 0;
+  cursor.pending = 0;
+  cursor.node_open = false;
+  cursor.walking = false;
   cursor.leaves = 0;
   cursor.strip_count = 0;
   cursor.strip_next = 0;
+  cursor.strip_tip = vec2(0.0, 0.0);
+  cursor.strip_a = vec2(0.0, 0.0);
+  cursor.strip_b = vec2(0.0, 0.0);
   cursor.has_piece = false;
+  cursor.piece = ShclipSmallPolygonPiece(vec2(0.0, 0.0), vec2(0.0, 0.0), vec2(0.0, 0.0));
   cursor.area_factor = 0.0;
   return cursor;
 }
@@ -231,6 +291,80 @@ vec2 shclip_strip_point(ShclipSmallPolygonCursor cursor, int m, bool toward_a) {
   vec2 target = toward_a ? cursor.strip_a : cursor.strip_b;
   return vec2(cursor.strip_tip.x + u * (target.x - cursor.strip_tip.x),
               cursor.strip_tip.y + u * (target.y - cursor.strip_tip.y));
+}
+
+// Quarter k of the parameter triangle at level 1 (an exact tiling by its edges' midpoints), in the
+// C++ reference's order.
+ShclipSmallPolygonPiece shclip_small_polygon_quarter(int k) {
+  if (k == 0) return ShclipSmallPolygonPiece(vec2(0.0, 0.0), vec2(0.5, 0.0), vec2(0.0, 0.5));
+  if (k == 1) return ShclipSmallPolygonPiece(vec2(0.5, 0.0), vec2(1.0, 0.0), vec2(0.5, 0.5));
+  if (k == 2) return ShclipSmallPolygonPiece(vec2(0.0, 0.5), vec2(0.5, 0.5), vec2(0.0, 1.0));
+  return ShclipSmallPolygonPiece(vec2(0.5, 0.5), vec2(0.0, 0.5), vec2(0.5, 0.0));
+}
+
+// The piece with its corners renumbered from corner k: (k, k + 1, k + 2).
+ShclipSmallPolygonPiece shclip_rotate_piece(ShclipSmallPolygonPiece q, int k) {
+  if (k == 1) return ShclipSmallPolygonPiece(q.corner1, q.corner2, q.corner0);
+  if (k == 2) return ShclipSmallPolygonPiece(q.corner2, q.corner0, q.corner1);
+  return q;
+}
+
+// A piece's corners on the sphere, its edges' chords (edge k from corner k to corner k + 1) and
+// its first longest and first shortest edge, as the C++ reference picks them.
+struct ShclipThinPieceShape {
+  vec3 direction0, direction1, direction2;
+  float chord0, chord1, chord2;
+  int longest, shortest;
+};
+
+ShclipThinPieceShape shclip_thin_piece_shape(ShclipSmallPolygonCursor cursor, ShclipSmallPolygonPiece q) {
+  ShclipThinPieceShape shape;
+  shape.direction0 = shclip_normalize(cursor.apex + q.corner0.x * cursor.edge1 + q.corner0.y * cursor.edge2);
+  shape.direction1 = shclip_normalize(cursor.apex + q.corner1.x * cursor.edge1 + q.corner1.y * cursor.edge2);
+  shape.direction2 = shclip_normalize(cursor.apex + q.corner2.x * cursor.edge1 + q.corner2.y * cursor.edge2);
+  shape.chord0 = shclip_length(shape.direction1 - shape.direction0);
+  shape.chord1 = shclip_length(shape.direction2 - shape.direction1);
+  shape.chord2 = shclip_length(shape.direction0 - shape.direction2);
+  shape.longest = 0;
+  if (shape.chord1 > shape.chord0) shape.longest = 1;
+  if (shape.chord2 > (shape.longest == 1 ? shape.chord1 : shape.chord0)) shape.longest = 2;
+  shape.shortest = 0;
+  if (shape.chord1 < shape.chord0) shape.shortest = 1;
+  if (shape.chord2 < (shape.shortest == 1 ? shape.chord1 : shape.chord0)) shape.shortest = 2;
+  return shape;
+}
+
+vec3 shclip_thin_piece_direction(ShclipThinPieceShape shape, int k) {
+  return k == 0 ? shape.direction0 : (k == 1 ? shape.direction1 : shape.direction2);
+}
+
+float shclip_thin_piece_chord(ShclipThinPieceShape shape, int k) {
+  return k == 0 ? shape.chord0 : (k == 1 ? shape.chord1 : shape.chord2);
+}
+
+// A half of q split at its longest edge (corners a -> b, opposite corner c) at m: the first half
+// (c, a, m) or the second (c, m, b); m is at the foot of c for a sliver, else the midpoint.
+ShclipSmallPolygonPiece shclip_thin_piece_half(ShclipSmallPolygonCursor cursor, ShclipSmallPolygonPiece q,
+                                               ShclipThinPieceShape shape, bool first) {
+  int a = shape.longest, b = (a + 1) % 3, c = (a + 2) % 3;
+  ShclipSmallPolygonPiece r = shclip_rotate_piece(q, a);  // corners a, b, c
+  float longest_chord = shclip_thin_piece_chord(shape, a);
+  vec3 along = shclip_thin_piece_direction(shape, b) - shclip_thin_piece_direction(shape, a);
+  vec3 to_c = shclip_thin_piece_direction(shape, c) - shclip_thin_piece_direction(shape, a);
+  float height = shclip_length(cross(along, to_c)) / longest_chord;
+  float foot = shclip_dot(to_c, along) / (longest_chord * longest_chord);
+  float f = height <= cursor.piece_size / 2.0 ? min(max(foot, 0.05), 0.95) : 0.5;
+  vec2 middle = vec2(r.corner0.x + f * (r.corner1.x - r.corner0.x), r.corner0.y + f * (r.corner1.y - r.corner0.y));
+  return first ? ShclipSmallPolygonPiece(r.corner2, r.corner0, middle)
+               : ShclipSmallPolygonPiece(r.corner2, middle, r.corner1);
+}
+
+// The visited piece: the fan triangle's parameter triangle, split along the path.
+ShclipSmallPolygonPiece shclip_thin_piece_on_path(ShclipSmallPolygonCursor cursor) {
+  ShclipSmallPolygonPiece q = ShclipSmallPolygonPiece(vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0));
+  for (int d = 0; d < cursor.depth; ++d)
+    q = shclip_thin_piece_half(cursor, q, shclip_thin_piece_shape(cursor, q), ((cursor.path >> d) & 1) == 1);
+  return q;
 }
 
 ShclipSmallPolygonCursor shclip_next_small_polygon_piece(ShclipPolygon polygon, ShclipSmallPolygonCursor cursor) {
@@ -250,7 +384,58 @@ ShclipSmallPolygonCursor shclip_next_small_polygon_piece(ShclipPolygon polygon, 
                            : ShclipSmallPolygonPiece(previous_a, point_b, previous_b);
       cursor.strip_next += 1;
       cursor.has_piece = true;
-    } else if (cursor.top == 0) {
+    } else if (cursor.quarter < 4) {
+      cursor.piece = shclip_small_polygon_quarter(cursor.quarter);
+      cursor.quarter += 1;
+      cursor.has_piece = true;
+    } else if (cursor.node_open) {
+      // Integrate the visited piece, cut it into strips, or split it and visit its second half.
+      cursor.node_open = false;
+      ShclipSmallPolygonPiece q = shclip_thin_piece_on_path(cursor);
+      bool strips = false, bisect = false;
+      if (cursor.level == SHCLIP_THIN_POLYGON_LEVEL) {
+        ShclipThinPieceShape shape = shclip_thin_piece_shape(cursor, q);
+        float shortest_chord = shclip_thin_piece_chord(shape, shape.shortest);
+        int room = SHCLIP_THIN_POLYGON_MAX_LEAVES - cursor.leaves - cursor.pending;
+        bool split = shclip_thin_piece_chord(shape, shape.longest) > cursor.piece_size && room >= 3;
+        strips = split && shortest_chord <= cursor.piece_size / 2.0;
+        bisect = split && !strips && cursor.pending + 2 <= SHCLIP_THIN_POLYGON_MAX_PENDING &&
+                 cursor.depth < SHCLIP_THIN_POLYGON_MAX_DEPTH;
+        if (strips) {
+          // Strips parallel to the short edge a -> b, from the tip c.
+          int a = shape.shortest, b = (a + 1) % 3, c = (a + 2) % 3;
+          ShclipSmallPolygonPiece r = shclip_rotate_piece(q, a);  // corners a, b, c
+          float far = max(shclip_thin_piece_chord(shape, c), shclip_thin_piece_chord(shape, b));  // c -> a, b -> c
+          int count = min(int(ceil(far / (cursor.piece_size - shortest_chord))), (room + 1) / 2);
+          cursor.strip_count = count;
+          cursor.strip_next = 0;
+          cursor.strip_tip = r.corner2;
+          cursor.strip_a = r.corner0;
+          cursor.strip_b = r.corner1;
+          cursor.leaves += 2 * count - 1;
+        } else if (bisect) {
+          cursor.path &= ~(1 << cursor.depth);  // the second half first; the first one pends
+          cursor.depth += 1;
+          cursor.pending += 1;
+          cursor.node_open = true;
+        }
+      }
+      if (!strips && !bisect) {
+        cursor.piece = q;
+        cursor.leaves += 1;
+        cursor.has_piece = true;
+      }
+    } else if (cursor.walking) {
+      // The visited piece is done: up the path to the nearest pending first half, if any.
+      while (cursor.depth > 0 && ((cursor.path >> (cursor.depth - 1)) & 1) == 1) cursor.depth -= 1;
+      if (cursor.depth == 0) {
+        cursor.walking = false;
+      } else {
+        cursor.path |= 1 << (cursor.depth - 1);
+        cursor.pending -= 1;
+        cursor.node_open = true;
+      }
+    } else {
       // The next fan triangle (one with orientation 0 contributes nothing and is skipped).
       cursor.fan += 1;
       cursor.leaves = 0;
@@ -261,69 +446,14 @@ ShclipSmallPolygonCursor shclip_next_small_polygon_piece(ShclipPolygon polygon, 
         cursor.edge2 = c - cursor.apex;
         cursor.orientation = shclip_fan_triangle_orientation(cursor.apex, b, c);
         if (cursor.orientation != 0.0 && cursor.level == 1) {
-          // The four midpoint pieces of the parameter triangle (an exact tiling), stacked so that
-          // they come out in the C++ reference's order.
-          cursor.stack[3] = ShclipSmallPolygonPiece(vec2(0.0, 0.0), vec2(0.5, 0.0), vec2(0.0, 0.5));
-          cursor.stack[2] = ShclipSmallPolygonPiece(vec2(0.5, 0.0), vec2(1.0, 0.0), vec2(0.5, 0.5));
-          cursor.stack[1] = ShclipSmallPolygonPiece(vec2(0.0, 0.5), vec2(0.5, 0.5), vec2(0.0, 1.0));
-          cursor.stack[0] = ShclipSmallPolygonPiece(vec2(0.5, 0.5), vec2(0.0, 0.5), vec2(0.5, 0.0));
-          cursor.top = 4;
+          cursor.quarter = 0;
         } else if (cursor.orientation != 0.0) {
-          cursor.stack[0] = ShclipSmallPolygonPiece(vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0));
-          cursor.top = 1;
+          cursor.path = 0;
+          cursor.depth = 0;
+          cursor.pending = 0;
+          cursor.node_open = true;
+          cursor.walking = true;
         }
-      }
-    } else {
-      cursor.top -= 1;
-      ShclipSmallPolygonPiece q = cursor.stack[cursor.top];
-      vec2 corner[3];
-      corner[0] = q.corner0;
-      corner[1] = q.corner1;
-      corner[2] = q.corner2;
-      vec3 direction[3];
-      float chord[3];
-      int longest = 0, shortest = 0;  // edge k runs from corner k to corner k + 1
-      bool thin_level = cursor.level == SHCLIP_THIN_POLYGON_LEVEL;
-      for (int k = 0; k < 3; ++k)
-        direction[k] = thin_level ? shclip_normalize(cursor.apex + corner[k].x * cursor.edge1 +
-                                                     corner[k].y * cursor.edge2)
-                                  : vec3(0.0);
-      for (int k = 0; k < 3; ++k) {
-        chord[k] = shclip_length(direction[(k + 1) % 3] - direction[k]);
-        longest = chord[k] > chord[longest] ? k : longest;
-        shortest = chord[k] < chord[shortest] ? k : shortest;
-      }
-      int room = SHCLIP_THIN_POLYGON_MAX_LEAVES - cursor.leaves - cursor.top;
-      bool split = thin_level && chord[longest] > cursor.piece_size && room >= 3;
-      bool strips = split && chord[shortest] <= cursor.piece_size / 2.0;
-      bool bisect = split && !strips && cursor.top + 2 <= SHCLIP_THIN_POLYGON_STACK_SIZE;
-      if (strips) {
-        // Strips parallel to the short edge a -> b, from the tip c.
-        int a = shortest, b = (shortest + 1) % 3, c = (shortest + 2) % 3;
-        float far = max(chord[c], chord[b]);  // the edges c -> a and b -> c
-        int count = min(int(ceil(far / (cursor.piece_size - chord[shortest]))), (room + 1) / 2);
-        cursor.strip_count = count;
-        cursor.strip_next = 0;
-        cursor.strip_tip = corner[c];
-        cursor.strip_a = corner[a];
-        cursor.strip_b = corner[b];
-        cursor.leaves += 2 * count - 1;
-      } else if (bisect) {
-        // Split the longest edge (corners a -> b, opposite corner c) at m, (c, a, m) and (c, m, b)
-        // tiling q: at the foot of c for a sliver, else at the midpoint.
-        int a = longest, b = (longest + 1) % 3, c = (longest + 2) % 3;
-        vec3 along = direction[b] - direction[a], to_c = direction[c] - direction[a];
-        float height = shclip_length(cross(along, to_c)) / chord[longest];
-        float foot = shclip_dot(to_c, along) / (chord[longest] * chord[longest]);
-        float f = height <= cursor.piece_size / 2.0 ? min(max(foot, 0.05), 0.95) : 0.5;
-        vec2 middle = vec2(corner[a].x + f * (corner[b].x - corner[a].x), corner[a].y + f * (corner[b].y - corner[a].y));
-        cursor.stack[cursor.top] = ShclipSmallPolygonPiece(corner[c], corner[a], middle);
-        cursor.stack[cursor.top + 1] = ShclipSmallPolygonPiece(corner[c], middle, corner[b]);
-        cursor.top += 2;
-      } else {
-        cursor.piece = q;
-        cursor.leaves += 1;
-        cursor.has_piece = true;
       }
     }
   }

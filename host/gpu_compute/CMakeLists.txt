@@ -107,3 +107,15 @@ target_compile_definitions(shclip_gpu_compute PUBLIC SHCLIP_GPU_MAX_ORDER=${SHCL
 # EGL only: GL entry points come from eglGetProcAddress (never link -lGL: toolchain.md).
 target_link_libraries(shclip_gpu_compute PUBLIC shclip PRIVATE OpenGL::EGL Vulkan::Vulkan ${CMAKE_DL_LIBS})
 set_target_properties(shclip_gpu_compute PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The fragment backend on this machine's OpenGL driver (llvmpipe in CI): a regression test of a
+# driver problem the thin-polygon rule once hit (see the test's comment). Label render: it needs an
+# OpenGL driver, like the renderer's tests.
+if(SHCLIP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(fragment_simd_group_test fragment_simd_group_test.cpp)
+  target_link_libraries(fragment_simd_group_test PRIVATE shclip_gpu_compute GTest::gtest_main)
+  target_compile_options(fragment_simd_group_test PRIVATE -Wall -Wextra -Wpedantic)
+  add_test(NAME fragment_simd_group COMMAND fragment_simd_group_test)
+  set_tests_properties(fragment_simd_group PROPERTIES LABELS render TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=2")
+endif()

@@ -280,9 +280,11 @@ class GlComputeBackend final : public ComputeBackend {
     std::string error;
     const std::vector<GlShaderStage> stages =
         stage_ == ShaderStage::compute
-            ? std::vector<GlShaderStage>{{GL_COMPUTE_SHADER, gl_integrate_queries_source(method_, tier)}}
+            ? std::vector<GlShaderStage>{{GL_COMPUTE_SHADER,
+                                          gl_integrate_queries_source(method_, tier, driver_defines(description_))}}
             : std::vector<GlShaderStage>{{GL_VERTEX_SHADER, kFullScreenVertexShader},
-                                         {GL_FRAGMENT_SHADER, gl_integrate_queries_fragment_source(method_, tier)}};
+                                         {GL_FRAGMENT_SHADER, gl_integrate_queries_fragment_source(
+                                                                  method_, tier, driver_defines(description_))}};
     const GLuint program = context_->build_program(stages, error);
     if (!program) throw std::runtime_error(error);
     compile_seconds_ += seconds_since(start);

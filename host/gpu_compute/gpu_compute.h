@@ -144,10 +144,24 @@ struct ShaderTier {
 };
 ShaderTier shader_tier(int order, int vertex_count);
 // The OpenGL GLSL source of integrate_queries.comp, includes resolved, with the defines for the
-// method and the tier inserted after #version.
-std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier = {kShaderMaxOrder, 32});
+// method and the tier, then driver_defines, inserted after #version.
+std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier = {kShaderMaxOrder, 32},
+                                        const std::string& driver_defines = "");
 // The same for integrate_queries.frag.
-std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier);
+std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier,
+                                                 const std::string& driver_defines = "");
+
+// True for Mesa's CPU drivers (llvmpipe, lavapipe, softpipe), from a device description (GL_RENDERER
+// or the Vulkan device name, as the backends' device_description() gives it).
+bool is_cpu_driver(const std::string& device_description);
+// The GLSL defines a driver needs, after the library's own: for a CPU driver, a loop budget for the
+// small-polygon rule (SHCLIP_SMALL_POLYGON_LOOP_BUDGET, glsl/shclip/small_polygon_cubature.glsl) of
+// a quarter of the driver's 65535 loop iterations per shader invocation, shared by the
+// `integrations_per_invocation` polygon integrations one invocation makes (>= 1); nothing for
+// other drivers.
+std::string driver_defines(const std::string& device_description, int integrations_per_invocation = 1);
+// That budget: 65535 / (4 x integrations_per_invocation).
+int cpu_driver_loop_budget(int integrations_per_invocation);
 // The same with `defines` (full "#define ..." lines) inserted after the #version line of `source`.
 std::string insert_after_version(const std::string& source, const std::string& defines);
 // The SPIR-V words of integrate_queries.comp for Vulkan, for a tier shader_tier() returns.

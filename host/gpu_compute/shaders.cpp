@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <stdint.h>
 
 #include <cstdint>
@@ -67,12 +68,31 @@ std::string tier_defines(IntegrationMethod method, ShaderTier tier) {
 }
 }  // namespace
 
-std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier) {
-  return insert_after_version(kIntegrateQueriesGlslSource, tier_defines(method, tier));
+std::string gl_integrate_queries_source(IntegrationMethod method, ShaderTier tier, const std::string& driver_defines) {
+  return insert_after_version(kIntegrateQueriesGlslSource, tier_defines(method, tier) + driver_defines);
 }
 
-std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier) {
-  return insert_after_version(kIntegrateQueriesFragmentGlslSource, tier_defines(method, tier));
+std::string gl_integrate_queries_fragment_source(IntegrationMethod method, ShaderTier tier,
+                                                 const std::string& driver_defines) {
+  return insert_after_version(kIntegrateQueriesFragmentGlslSource, tier_defines(method, tier) + driver_defines);
+}
+
+bool is_cpu_driver(const std::string& device_description) {
+  for (const char* name : {"llvmpipe", "lavapipe", "softpipe"})
+    if (device_description.find(name) != std::string::npos) return true;
+  return false;
+}
+
+int cpu_driver_loop_budget(int integrations_per_invocation) {
+  // gallivm's LP_MAX_TGSI_LOOP_ITERATIONS: one counter for every loop of the shader.
+  constexpr int kCpuDriverLoopIterations = 65535;
+  return kCpuDriverLoopIterations / (4 * std::max(1, integrations_per_invocation));
+}
+
+std::string driver_defines(const std::string& device_description, int integrations_per_invocation) {
+  if (!is_cpu_driver(device_description)) return "";
+  return "#define SHCLIP_SMALL_POLYGON_LOOP_BUDGET " + std::to_string(cpu_driver_loop_budget(integrations_per_invocation)) +
+         "\n";
 }
 
 std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier) {

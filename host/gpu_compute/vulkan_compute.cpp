@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -139,6 +140,12 @@ class VulkanComputeBackend final : public ComputeBackend {
     pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     pipeline_info.stage.module = shader;
     pipeline_info.stage.pName = "main";
+    // integrate_query.glsl's specialization constant 0: the small-polygon loop budget (CPU drivers).
+    const std::int32_t budget = is_cpu_driver(description_) ? cpu_driver_loop_budget(1)
+                                                            : std::numeric_limits<std::int32_t>::max();
+    const VkSpecializationMapEntry budget_entry{0, 0, sizeof budget};
+    const VkSpecializationInfo specialization{1, &budget_entry, sizeof budget, &budget};
+    pipeline_info.stage.pSpecializationInfo = &specialization;
     pipeline_info.layout = pipeline_layout_;
     VkPipeline pipeline = VK_NULL_HANDLE;
     const VkResult result = vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline);

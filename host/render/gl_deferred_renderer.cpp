@@ -219,7 +219,9 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
     case ShadingMethod::sh_legendre:
       defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" +
                 (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
-                brdf_sh_defines_;
+                brdf_sh_defines_ +
+                // A CPU driver's loop limit, shared by the pixel's integrations: one per light.
+                gpu::driver_defines(context_->description(), static_cast<int>(scene_.lights.size()));
       break;
     case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
     case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;

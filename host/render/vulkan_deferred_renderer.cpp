@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "brdf_sh_table.h"
+#include "gpu_compute.h"
 #include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
@@ -124,6 +126,9 @@ struct VulkanDeferredRenderer::Implementation {
   glm::mat4 view_projection{1.0f};
   int brdf_sh_order = 0;
   int monte_carlo_samples_per_frame = 1, monte_carlo_first_frame = 0;
+  // lighting.frag's specialization constant 0: the small-polygon rule's loop budget per light
+  // (SHCLIP_SMALL_POLYGON_LOOP_BUDGET) for a CPU driver, else no limit.
+  std::int32_t small_polygon_loop_budget = std::numeric_limits<std::int32_t>::max();
 
   Implementation(const Scene& scene_, int width_, int height_) : scene(scene_), width(width_), height(height_) {}
 
@@ -178,6 +183,8 @@ struct VulkanDeferredRenderer::Implementation {
     const VkPhysicalDevice physical_device = context->physical_device();
     timestamp_period_nanoseconds = context->physical_device_properties().limits.timestampPeriod;
     description = context->description();
+    if (gpu::is_cpu_driver(description))
+      small_polygon_loop_budget = gpu::cpu_driver_loop_budget(static_cast<int>(scene.lights.size()));
 
     // VK_EXT_depth_clip_control, where offered: clip-space z in [-1, 1] as in OpenGL.
     std::uint32_t extension_count = 0;
@@ -438,6 +445,11 @@ struct VulkanDeferredRenderer::Implementation {
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fragment;
     stages[1].pName = "main";
+    // Ignored by modules without the constant (Vulkan 1.1, 10.8: map entries need not be used).
+    const VkSpecializationMapEntry budget_entry{0, 0, sizeof small_polygon_loop_budget};
+    const VkSpecializationInfo specialization{1, &budget_entry, sizeof small_polygon_loop_budget,
+                                              &small_polygon_loop_budget};
+    stages[1].pSpecializationInfo = &specialization;
 
     // Interleaved position + normal (as the OpenGL vertex arrays); nothing for the full-screen triangle.
     const VkVertexInputBindingDescription binding{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};

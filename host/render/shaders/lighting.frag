@@ -26,6 +26,14 @@
 
 #define SHCLIP_MAX_POLYGON_VERTICES 8
 
+// Vulkan: the small-polygon rule's loop budget per light for CPU drivers
+// (glsl/shclip/small_polygon_cubature.glsl), a specialization constant the host sets for lavapipe;
+// OpenGL gets it as a #define from the host (gpu::driver_defines).
+#if defined(SHCLIP_RENDER_VULKAN) && defined(SHCLIP_RENDER_METHOD_SH)
+layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
+#define SHCLIP_SMALL_POLYGON_LOOP_BUDGET render_small_polygon_loop_budget
+#endif
+
 #if defined(SHCLIP_RENDER_METHOD_SH)
 #include "shclip/shclip.glsl"
 #include "shclip/ggx_brdf.glsl"
