@@ -1,5 +1,6 @@
 #include "image_comparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -23,6 +24,11 @@ void require_finite(const RgbImage& image, const char* which) {
 }  // namespace
 
 ImageDifference compare_images(const RgbImage& image, const RgbImage& reference) {
+  return compare_images(image, reference,
+                        std::vector<bool>(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), true));
+}
+
+ImageDifference compare_images(const RgbImage& image, const RgbImage& reference, const std::vector<bool>& selected) {
   if (image.width != reference.width || image.height != reference.height ||
       image.values.size() != reference.values.size()) {
     throw InvalidInput("image sizes differ: " + std::to_string(image.width) + " x " + std::to_string(image.height) +
@@ -30,22 +36,30 @@ ImageDifference compare_images(const RgbImage& image, const RgbImage& reference)
                        std::to_string(reference.height));
   }
   if (image.values.empty()) throw InvalidInput("the images are empty");
+  if (selected.size() != image.values.size() / 3)
+    throw InvalidInput("the pixel mask has " + std::to_string(selected.size()) + " entries for " +
+                       std::to_string(image.values.size() / 3) + " pixels");
   require_finite(image, "image");
   require_finite(reference, "reference");
   ImageDifference difference;
   double squared_error_sum = 0.0;
   double squared_reference_sum = 0.0;
   std::size_t max_index = 0;
+  bool none_selected = true;
   for (std::size_t i = 0; i < image.values.size(); ++i) {
+    if (!selected[i / 3]) continue;
     const double error = static_cast<double>(image.values[i]) - static_cast<double>(reference.values[i]);
     squared_error_sum += error * error;
     squared_reference_sum += static_cast<double>(reference.values[i]) * static_cast<double>(reference.values[i]);
-    if (std::abs(error) > difference.max_abs_error) {
+    if (none_selected || std::abs(error) > difference.max_abs_error) {
       difference.max_abs_error = std::abs(error);
       max_index = i;
+      none_selected = false;
     }
   }
-  const double count = static_cast<double>(image.values.size());
+  if (none_selected) throw InvalidInput("the pixel mask selects no pixel");
+  const double count = static_cast<double>(std::count(selected.begin(), selected.end(), true)) * 3.0;
+  difference.pixel_count = static_cast<long long>(count / 3.0);
   difference.rmse = std::sqrt(squared_error_sum / count);
   const double reference_rms = std::sqrt(squared_reference_sum / count);
   difference.relative_rmse = reference_rms > 0.0 ? difference.rmse / reference_rms

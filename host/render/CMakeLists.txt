@@ -42,6 +42,7 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRend
 
 shclip_add_host_library(shclip_host_render
   shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp gl_deferred_renderer.cpp error_heat_map.cpp
+  roughness_range.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
 target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh)
@@ -54,7 +55,7 @@ target_link_libraries(shclip-render PRIVATE shclip_host_render)
 # Tests. The CPU-only ones through the host helper (label unit); the OpenGL ones (label render:
 # shader compiles on llvmpipe, a CPU reference at 64x36) the same way with their own label and a
 # longer timeout. They FAIL, never skip, when no OpenGL context can be created.
-shclip_add_host_unit_tests(shclip_host_render light_polygon_triangulation_test error_heat_map_test)
+shclip_add_host_unit_tests(shclip_host_render light_polygon_triangulation_test error_heat_map_test roughness_range_test)
 if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "error_heat_map.h"
 #include "gl_deferred_renderer.h"
@@ -18,6 +19,7 @@
 #include "reference_renderer.h"
 #include "render_progress.h"
 #include "render_size.h"
+#include "roughness_range.h"
 #include "shading_method.h"
 #include "shclip/errors.h"
 #include "vulkan_deferred_renderer.h"
@@ -27,7 +29,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
     "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
-    "                     [--diff-of METHOD] [--threads N] [--quiet]\n";
+    "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--threads N] [--quiet]\n";
 
 constexpr const char* kHelp =
     "\n"
@@ -59,6 +61,12 @@ constexpr const char* kHelp =
     "  --reference FILE  a reference EXR of the same size (e.g. from --method reference): prints\n"
     "                    RMSE, relative RMSE and the max error over pixels and channels\n"
     "  --diff-of METHOD  the method the diff renders (default sh)\n"
+    "  --error-roughness-range LO:HI\n"
+    "                    with --reference and a GPU method: also the error over the surface pixels\n"
+    "                    whose material roughness (glTF roughnessFactor) r has LO <= r < HI ('LO:'\n"
+    "                    for r >= LO), from the G-buffer's material index; one line per range,\n"
+    "                    error_roughness_range=LO:HI pixels=P rmse=... max_error=... relative_rmse=...;\n"
+    "                    may be repeated; a range that selects no pixel is an error (exit code 1)\n"
     "  --threads N       CPU threads of the reference method (default 2)\n"
     "  --quiet           no progress line for the reference\n"
     "\n"
@@ -80,6 +88,7 @@ struct Arguments {
   std::string scene, out, reference, method = "sh", diff_of = "sh", backend = "gl", size = "320x180";
   int order = 8, frames = 0, samples = 1, threads = 2;  // frames 0: the method's default (5; mc 64)
   bool quiet = false;
+  std::vector<shclip::host::RoughnessRange> error_roughness_ranges;
 };
 
 bool ends_with(const std::string& text, const std::string& suffix) {
@@ -101,7 +110,7 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     }
     if (flag != "--method" && flag != "--order" && flag != "--size" && flag != "--backend" && flag != "--out" &&
         flag != "--reference" && flag != "--frames" && flag != "--samples" && flag != "--diff-of" &&
-        flag != "--threads")
+        flag != "--threads" && flag != "--error-roughness-range")
       return "unknown option '" + flag + "'";
     if (i + 1 >= argc) return flag + " needs a value";
     const std::string value = argv[++i];
@@ -111,7 +120,13 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     else if (flag == "--out") arguments.out = value;
     else if (flag == "--reference") arguments.reference = value;
     else if (flag == "--diff-of") arguments.diff_of = value;
-    else {
+    else if (flag == "--error-roughness-range") {
+      try {
+        arguments.error_roughness_ranges.push_back(shclip::host::parse_roughness_range(value));
+      } catch (const shclip::InvalidInput& error) {
+        return "bad --error-roughness-range: " + std::string(error.what());
+      }
+    } else {
       char* end = nullptr;
       const long number = std::strtol(value.c_str(), &end, 10);
       const long smallest = 1;
@@ -140,6 +155,10 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
   const std::string rendered = arguments.method == "diff" ? arguments.diff_of : arguments.method;
   if (arguments.frames == 0) arguments.frames = rendered == "mc" ? 64 : 5;
   if (arguments.method == "diff" && arguments.reference.empty()) return "--method diff needs --reference FILE.exr";
+  if (!arguments.error_roughness_ranges.empty() && arguments.reference.empty())
+    return "--error-roughness-range needs --reference FILE.exr";
+  if (!arguments.error_roughness_ranges.empty() && arguments.method == "reference")
+    return "--error-roughness-range needs a GPU method (the G-buffer's material index), not reference";
   if (arguments.backend != "gl" && arguments.backend != "vulkan")
     return "unknown backend '" + arguments.backend + "' (gl, vulkan)";
   return "";
@@ -194,6 +213,25 @@ void print_comparison(const shclip::host::RgbImage& image, const shclip::host::R
               difference.relative_rmse);
 }
 
+// The error over the surface pixels of each roughness range (the G-buffer of the render); a range
+// that selects no pixel throws InvalidInput naming it and the scene's roughness values.
+void print_roughness_range_comparisons(const shclip::host::RgbImage& image, const shclip::host::RgbImage& reference,
+                                       const shclip::host::GpuGBuffer& gbuffer, const shclip::host::Scene& scene,
+                                       const std::vector<shclip::host::RoughnessRange>& ranges) {
+  using namespace shclip::host;
+  for (const RoughnessRange& range : ranges) {
+    const std::vector<bool> selected = roughness_range_mask(gbuffer, scene.materials, range);
+    if (std::find(selected.begin(), selected.end(), true) == selected.end())
+      throw shclip::InvalidInput("--error-roughness-range " + range.text +
+                                 " selects no surface pixel (the scene's material roughness values: " +
+                                 material_roughness_list(scene.materials) + ")");
+    const ImageDifference difference = compare_images(image, reference, selected);
+    std::printf("error_roughness_range=%s pixels=%lld rmse=%.6g max_error=%.6g relative_rmse=%.6g\n",
+                range.text.c_str(), difference.pixel_count, difference.rmse, difference.max_abs_error,
+                difference.relative_rmse);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -230,6 +268,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
 
     RgbImage image;
+    GpuGBuffer gbuffer;  // read back only for --error-roughness-range
     if (arguments.method == "reference") {
       std::printf("device: CPU, %d thread(s) (the exact reference: adaptive quadrature in long double)\n",
                   arguments.threads);
@@ -254,6 +293,7 @@ int main(int argc, char** argv) {
         const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
         print_render_figures(result, method, arguments.order, arguments.frames, arguments.samples,
                              renderer.device_description(), cpu_wait, gpu_timer);
+        if (!arguments.error_roughness_ranges.empty()) gbuffer = renderer.render_gbuffer();
         return result.radiance;
       };
       if (arguments.backend == "vulkan") {
@@ -266,6 +306,8 @@ int main(int argc, char** argv) {
     }
 
     if (reference) print_comparison(image, *reference, arguments.reference);
+    if (reference && !arguments.error_roughness_ranges.empty())
+      print_roughness_range_comparisons(image, *reference, gbuffer, scene, arguments.error_roughness_ranges);
     if (arguments.method == "diff") {
       const ErrorHeatMap map = make_error_heat_map(image, *reference);
       std::printf("heat map of max-channel |%s - reference|: colour bar 0 (black, left) to %s W/(m^2 sr) (pale "

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -68,7 +69,8 @@ TEST_F(RenderTool, HelpDescribesEveryMethodAndOption) {
   const ToolRun run_result = run("--help");
   EXPECT_EQ(run_result.exit_code, 0);
   for (const char* word : {"usage:", "sh-legendre", "ltc", "arvo", "reference", "diff", "--order", "--size",
-                           "--backend", "--frames", "--reference", "--diff-of", "Phong", "mc", "--samples", "MIS"})
+                           "--backend", "--frames", "--reference", "--diff-of", "Phong", "mc", "--samples", "MIS",
+                           "--error-roughness-range", "error_roughness_range="})
     EXPECT_NE(run_result.out.find(word), std::string::npos) << word;
 }
 
@@ -94,6 +96,9 @@ TEST_F(RenderTool, UsageErrorsExitWithTwoAndSayWhy) {
       {"--method diff", "needs --reference"},
       {"--diff-of reference", "unknown --diff-of method"},
       {"--colour red", "unknown option '--colour'"},
+      {"--error-roughness-range 0.5", "bad --error-roughness-range: roughness range '0.5' is not LO:HI"},
+      {"--error-roughness-range 0.7:0.2", "is empty"},
+      {"--error-roughness-range 0:0.5", "--error-roughness-range needs --reference"},
   };
   for (const auto& c : cases) {
     const ToolRun run_result = run(base + c.arguments);
@@ -132,6 +137,55 @@ TEST_F(RenderTool, RendersComparesAndWritesAHeatMap) {
                                  "' --reference '" + path("reference.exr") + "'");
   EXPECT_EQ(wrong_size.exit_code, 1);
   EXPECT_NE(wrong_size.err.find("16 x 9"), std::string::npos) << wrong_size.err;
+}
+
+// The figures of one --error-roughness-range line: pixels, rmse.
+struct RangeFigures {
+  long long pixels = -1;
+  double rmse = -1;
+};
+RangeFigures range_figures(const std::string& out, const std::string& range) {
+  RangeFigures figures;
+  const std::string key = "error_roughness_range=" + range + " ";
+  const std::size_t at = out.find(key);
+  if (at == std::string::npos) return figures;
+  std::sscanf(out.c_str() + at + key.size(), "pixels=%lld rmse=%lf", &figures.pixels, &figures.rmse);
+  return figures;
+}
+
+// --error-roughness-range on room_spheres (roughness 0.1 to 0.9): two ranges that split the
+// surface pixels add up to the whole range "0:" (pixel counts, and the squared errors weighted by
+// them); a range with no material in it is an error. (That background and emitter pixels are never
+// selected is roughness_range_test's.)
+TEST_F(RenderTool, ErrorPerRoughnessRangeSplitsTheSurfacePixels) {
+  const std::string scene = "'" + kScene + "' --size 32x18 ";
+  const ToolRun reference = run(scene + "--method reference --quiet --out '" + path("reference.exr") + "'");
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  const std::string ltc = scene + "--method ltc --frames 1 --out '" + path("ltc.exr") + "' --reference '" +
+                          path("reference.exr") + "' ";
+  const ToolRun ranges = run(ltc + "--error-roughness-range 0:0.5 --error-roughness-range 0.5: "
+                                   "--error-roughness-range 0:");
+  ASSERT_EQ(ranges.exit_code, 0) << ranges.err;
+  const RangeFigures low = range_figures(ranges.out, "0:0.5"), high = range_figures(ranges.out, "0.5:"),
+                     all = range_figures(ranges.out, "0:");
+  ASSERT_GT(low.pixels, 0) << ranges.out;
+  ASSERT_GT(high.pixels, 0) << ranges.out;
+  EXPECT_LE(all.pixels, 32 * 18);
+  EXPECT_EQ(low.pixels + high.pixels, all.pixels);
+  EXPECT_GT(all.rmse, 0.0);
+  const double weighted = (static_cast<double>(low.pixels) * low.rmse * low.rmse +
+                           static_cast<double>(high.pixels) * high.rmse * high.rmse) /
+                          static_cast<double>(all.pixels);
+  EXPECT_NEAR(std::sqrt(weighted), all.rmse, 1e-4 * all.rmse) << ranges.out;
+
+  const ToolRun none = run(ltc + "--error-roughness-range 0.95:");
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("--error-roughness-range 0.95: selects no surface pixel"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("0.1, 0.3, 0.5, 0.7, 0.9"), std::string::npos) << none.err;
+  const ToolRun on_reference = run(scene + "--method reference --out '" + path("x.exr") + "' --reference '" +
+                                   path("reference.exr") + "' --error-roughness-range 0:");
+  EXPECT_EQ(on_reference.exit_code, 2);
+  EXPECT_NE(on_reference.err.find("needs a GPU method"), std::string::npos) << on_reference.err;
 }
 
 // mc: progressive frames with --samples, compared with a reference, and as the diff's method.

@@ -7,7 +7,7 @@ target_compile_options(shclip-bench-cpu PRIVATE -Wall -Wextra -Wpedantic)
 
 # The accuracy-vs-time report (tools/bench/run, accuracy_vs_time/). bench_report_canned: the
 # report generator on canned inputs (a few seconds; needs python3-matplotlib for the charts).
-# bench_run_quick: `tools/bench/run --quick` on this build's binaries into the build tree (about 1-2
+# bench_run_quick: `tools/bench/run --quick` on this build's binaries into the build tree (about 2-3
 # minutes; the renderer section is "not measured" when shclip-render is not built).
 add_test(NAME bench_report_canned
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/python-with-matplotlib.sh

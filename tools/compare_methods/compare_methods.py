@@ -24,6 +24,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from reference_brdf import BRDFS, reference_brdf, reference_command  # noqa: E402
+
 KEY_VALUE = re.compile(r"([a-z_]+)=(\S+)")
 
 
@@ -84,11 +87,11 @@ def main():
 
     # 1. The references.
     references = {}
-    for brdf in ("ggx", "phong"):
+    for brdf in BRDFS:
         exr = f"{prefix}_reference_{brdf}.exr"
         started = time.monotonic()
-        code, _, err = run([render_reference, arguments.scene, "--size", arguments.size, "--brdf", brdf,
-                            "--out", exr, "--png", exr[:-4] + ".png"])
+        code, _, err = run(reference_command(render_reference, arguments.scene, arguments.size, brdf, exr,
+                                             png=exr[:-4] + ".png"))
         if code != 0:
             sys.exit(f"compare_methods: the {brdf} reference failed:\n{err}")
         references[brdf] = (exr, time.monotonic() - started)
@@ -98,7 +101,7 @@ def main():
     methods = [("sh", order) for order in orders] + [("sh-legendre", max(orders)), ("ltc", 0), ("arvo", 0), ("mc", 0)]
     rows = []
     for method, order in methods:
-        reference_exr = references["phong" if method == "arvo" else "ggx"][0]
+        reference_exr = references[reference_brdf(method)][0]
         base = f"{prefix}_{method}" + (f"_order{order}" if order else "")
         common = ["--order", str(order or 1), "--size", arguments.size, "--backend", "gl",
                   "--reference", reference_exr]
@@ -107,7 +110,7 @@ def main():
         code, out, err = run([render, arguments.scene, "--method", method, "--frames", str(frames),
                               "--out", base + ".png"] + common)
         row = {"method": method, "order": order, "image": base + ".png",
-               "reference": "phong" if method == "arvo" else "ggx"}
+               "reference": reference_brdf(method)}
         if code != 0:
             row["error"] = (err.strip().splitlines() or ["failed"])[-1]
             log(f"{method_label(method, order)} failed: {row['error']}")

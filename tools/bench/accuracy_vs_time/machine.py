@@ -48,6 +48,15 @@ def os_name():
     return platform.system()
 
 
+def load_average():
+    """The 1-, 5- and 15-minute load averages (os.getloadavg, as `uptime` prints them), or None.
+    On a shared machine other processes' load slows every measurement; the report states it."""
+    try:
+        return [round(value, 2) for value in os.getloadavg()]
+    except OSError:
+        return None
+
+
 def describe():
     """{cpu, logical_cpus, physical_cores, os, kernel, python}"""
     return {"cpu": cpu_model(), "logical_cpus": os.cpu_count(), "physical_cores": physical_cores(),

@@ -110,7 +110,8 @@ def error_chart(rows, path):
 
 def pareto_chart(runs, path, title, time_label):
     """Error (RMSE) vs frame time, one point per method and order; LTC and Arvo as reference
-    points; the SH methods joined in order of increasing order."""
+    points (Arvo's error against the Phong reference of its own BRDF, the others' against GGX);
+    the SH methods joined in order of increasing order."""
     figure, axis = plt.subplots(figsize=(8, 6))
     for method in ("sh", "sh-legendre"):
         members = sorted((r for r in runs if r["method"] == method and r.get("rmse") is not None),
@@ -136,11 +137,12 @@ def pareto_chart(runs, path, title, time_label):
                 spread = [[r["frame_ms_median"] - r["frame_ms_min"]], [r["frame_ms_max"] - r["frame_ms_median"]]]
                 axis.errorbar([r["frame_ms_median"]], [max(r["rmse"], ERROR_FLOOR)], xerr=spread,
                               color=METHOD_COLORS[method], marker=marker, markersize=8, capsize=2,
-                              linestyle="none", label=method.upper() if method == "ltc" else "Arvo")
+                              linestyle="none",
+                              label="LTC" if method == "ltc" else "Arvo (RMSE vs the Phong reference: its BRDF)")
     axis.set_xscale("log")
     axis.set_yscale("log")
     axis.set_xlabel(time_label)
-    axis.set_ylabel("RMSE vs the scene's reference")
+    axis.set_ylabel("RMSE vs the scene's exact reference (GGX; Arvo: Phong)")
     axis.set_title(title)
     axis.grid(True, which="both", alpha=0.3)
     axis.legend(fontsize=8)

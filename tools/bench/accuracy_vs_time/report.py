@@ -22,6 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analysis  # noqa: E402
 import machine  # noqa: E402
 import measure_cpu  # noqa: E402
+import measure_gpu  # noqa: E402
 import plot  # noqa: E402
 from progress import say  # noqa: E402
 
@@ -208,11 +209,27 @@ def gpu_section(gpu, runs, settings):
         lines += [f"not measured: {gpu.get('reason', 'no GPU results')}", ""]
         return lines
     error_size = settings.get("error_size", "320x180")
-    lines += [f"`shclip-render --backend gl`, frames per run: {settings.get('frames', '?')}; the median frame time, "
-              "with min-max, and the ratio to LTC's median in the same scene at the same size (absolute times "
-              f"on a shared machine are noisy; the ratios less so). Errors (RMSE and max error per pixel) are "
-              f"against that scene's `reference` render (exact, CPU) at {error_size}; the rows at other sizes "
-              f"show the error measured at {error_size}.", ""]
+    cache = gpu.get("shader_cache", "not recorded (this run predates the setting: a warm cache is likely)")
+    lines += [f"`shclip-render --backend gl`, frames per run: {settings.get('frames', '?')} (after one untimed "
+              "frame); the median frame time from GL timer queries, with min-max, and the ratio to LTC's median "
+              "in the same scene at the same size (absolute times on a shared machine are noisy; the ratios less "
+              f"so). Errors (RMSE and max error over pixels and channels) are against that scene's exact CPU "
+              f"reference (`shclip-render-reference`) at {error_size}, **of the method's own BRDF** (column "
+              "`reference`: `ggx`, the shared Lambert + GGX BRDF of sh, sh-legendre and ltc; `phong`, "
+              "`--brdf phong`, the Lambert + Phong BRDF of arvo, so arvo's error is not comparable with the "
+              f"others' as a GGX error); the rows at other sizes show the error measured at {error_size}.", "",
+              f"`compile s` is a **cold** compile: Mesa's on-disk shader cache {cache} for every renderer run "
+              "(Mesa 22.3 reads MESA_SHADER_CACHE_DISABLE; MESA_GLSL_CACHE_DISABLE is its deprecated older "
+              "name). It is the renderer's `compile_s`: building the program plus the first, untimed frame "
+              "(llvmpipe compiles the shader to machine code at the first draw), so it includes about one frame "
+              "time.", ""]
+    reference_lines = []
+    for r in gpu.get("references", []):
+        if r.get("ok"):
+            reference_lines.append(f"{r['scene']} {r.get('brdf', 'ggx')} {r.get('wall_s', 0):.1f} s")
+    if reference_lines:
+        lines += [f"References rendered (`shclip-render-reference --brdf B`, 2 threads, at {error_size}; wall "
+                  "time): " + "; ".join(reference_lines) + ".", ""]
     by_group = {}
     for run in runs:
         by_group.setdefault((run["scene"], run["size"]), []).append(run)
@@ -221,16 +238,19 @@ def gpu_section(gpu, runs, settings):
         skipped = [r for r in members if not r.get("ok") and r["reason"].startswith("skipped")]
         members = [r for r in members if r not in skipped]
         if members:
-            lines += ["| method | order | frame ms (median) | min-max | x LTC | compile s | RMSE | max error |",
-                      "|---|---:|---:|---:|---:|---:|---:|---:|"]
+            lines += ["| method | order | frame ms (median) | min-max | x LTC | compile s (cold) | reference | RMSE | "
+                      "max error |",
+                      "|---|---:|---:|---:|---:|---:|---|---:|---:|"]
         for r in members:
             if not r.get("ok"):
-                lines.append(f"| {r['method']} | {r['order'] or ''} | failed: {r['reason']} | | | | | |")
+                lines.append(f"| {r['method']} | {r['order'] or ''} | failed: {r['reason']} | | | | "
+                             f"{r.get('reference', '')} | | |")
                 continue
             error_note = "" if r.get("error_from") in (None, size) else f" (at {r['error_from']})"
             lines.append(f"| {r['method']} | {r['order'] or ''} | {fmt_ms(r['frame_ms_median'])} | "
                          f"{fmt_ms(r['frame_ms_min'])}-{fmt_ms(r['frame_ms_max'])} | "
                          f"{fmt_ratio(r.get('ltc_time_ratio'))} | {r.get('compile_s', 0):.2f} | "
+                         f"{r.get('reference', 'ggx')} | "
                          f"{fmt_err(r.get('rmse'))}{error_note} | {fmt_err(r.get('max_error'))} |")
         if skipped:
             names = ", ".join(f"{r['method']} {r['order']}" if r["order"] else r["method"] for r in skipped)
@@ -238,7 +258,47 @@ def gpu_section(gpu, runs, settings):
         lines.append("")
     failed_references = [r for r in gpu.get("references", []) if not r.get("ok")]
     for r in failed_references:
-        lines += [f"Reference for {r['scene']} failed: {r['reason']} (no errors for that scene).", ""]
+        lines += [f"The {r.get('brdf', 'ggx')} reference for {r['scene']} failed: {r['reason']} (no errors for "
+                  "the runs that need it).", ""]
+    lines += range_error_section(gpu, runs, settings)
+    return lines
+
+
+def range_error_section(gpu, runs, settings):
+    """The error per roughness range of each run (the surface pixels whose material roughness r is
+    in the range: LO:HI is LO <= r < HI, LO: is r >= LO)."""
+    with_ranges = [r for r in runs if r.get("ok") and r.get("range_errors")]
+    if not with_ranges:
+        return []
+    error_size = settings.get("error_size", "320x180")
+    lines = ["### Error per roughness range", "",
+             "`shclip-render --error-roughness-range LO:HI`: the RMSE and max error over the surface pixels whose "
+             "material roughness r (glTF roughnessFactor) has LO <= r < HI (`LO:` is r >= LO), from the G-buffer's "
+             f"material index, against the same reference as above, at {error_size}. The ranges: "
+             + ", ".join(f"`{r}`" for r in measure_gpu.ROUGHNESS_RANGES)
+             + ", chosen for the asset scenes' materials (room_spheres: 0.1, 0.3, 0.5, 0.7, 0.9; glossy_plane: "
+             "0.25; polygon_lights: 0.3, 0.35); each scene is measured on the ranges its materials fall in: "
+             + "; ".join(f"{scene}: {', '.join(ranges) or 'none'}"
+                         for scene, ranges in sorted(gpu.get("roughness_ranges", {}).items())) + ".", ""]
+    by_scene = {}
+    for r in with_ranges:
+        if r.get("error_from") not in (None, r["size"]):
+            continue  # the rows at other sizes would repeat the error-size figures
+        by_scene.setdefault(r["scene"], []).append(r)
+    for scene, members in by_scene.items():
+        ranges = [t for t in measure_gpu.ROUGHNESS_RANGES if any(t in r["range_errors"] for r in members)]
+        pixels = {t: next(r["range_errors"][t]["pixels"] for r in members if t in r["range_errors"]) for t in ranges}
+        lines += [f"{scene} at {members[0]['size']}: RMSE (max error) per range", "",
+                  "| method | order | reference | " + " | ".join(f"`{t}` ({pixels[t]} px)" for t in ranges) + " |",
+                  "|---|---:|---|" + "---:|" * len(ranges)]
+        for r in members:
+            cells = []
+            for t in ranges:
+                error = r["range_errors"].get(t)
+                cells.append("-" if error is None else f"{fmt_err(error['rmse'])} ({fmt_err(error['max_error'])})")
+            lines.append(f"| {r['method']} | {r['order'] or ''} | {r.get('reference', 'ggx')} | " + " | ".join(cells)
+                         + " |")
+        lines.append("")
     return lines
 
 
@@ -261,6 +321,24 @@ def pareto_section(gpu, runs, charts, report_dir):
                              f"{fmt_err(a['ltc_rmse'])} | {a['at_ltc_time']} | {a['to_ltc_error']} | "
                              + (f"**{a['aim']}**: {a['aim_detail']} |" if method == "sh" else "(aim is for `sh`) |"))
         lines.append("")
+        per_range = analysis.range_answers(runs, "sh") + analysis.range_answers(runs, "sh-legendre")
+        lines += ["### Per roughness range", ""]
+        if per_range:
+            lines += ["The same two questions with the errors over each roughness range's surface pixels (section 2, "
+                      "\"Error per roughness range\"). The times are the whole frame's (one frame shades every range "
+                      "at once, so there is no per-range frame time); the errors are the range's. LTC is compared "
+                      "with the GGX reference, as `sh`.", "",
+                      "| scene | size | range | method | LTC ms | LTC RMSE (range) | at LTC's frame time | "
+                      "to reach LTC's error |",
+                      "|---|---|---|---|---:|---:|---|---|"]
+            for a in per_range:
+                lines.append(f"| {a['scene']} | {a['size']} | `{a['range']}` ({a['pixels']} px) | {a['method']} | "
+                             f"{fmt_ms(a['ltc_ms'])} | {fmt_err(a['ltc_rmse'])} | {a['at_ltc_time']} | "
+                             f"{a['to_ltc_error']} |")
+            lines.append("")
+        else:
+            lines += ["not measured: no run has errors per roughness range (the renderer's "
+                      "`--error-roughness-range` lines are missing)", ""]
     lines += ["### Targets", "", "From the issue, verbatim, to compare against:", "", ISSUE_TARGETS, "",
               "The same as a table:", "", PAPER_TARGETS,
               "Against this run's data:", "", "| target | status |", "|---|---|"]
@@ -272,10 +350,54 @@ def pareto_section(gpu, runs, charts, report_dir):
     else:
         lines.append(f"| `sh` order 5 within 1.5x LTC at lower error | **not measured**: "
                      f"{gpu.get('reason', 'no GPU results')} |")
-    lines.append("| roughness >= 0.5: the order matching LTC's error at <= 1.2x LTC's time | **not measured**: the "
-                 "renderer reports one RMSE per frame, not per roughness range |")
+    rough = [a for a in analysis.range_answers(runs, "sh") if a["range"] == analysis.ROUGH_RANGE] \
+        if gpu.get("measured") else []
+    devices = ", ".join(sorted({r["device"] for r in runs if r.get("device")})) or "no device"
+    if rough:
+        for a in rough:
+            lines.append(f"| roughness >= 0.5: the `sh` order matching LTC's error at <= {analysis.ROUGH_TIME_RATIO}x "
+                         f"LTC's time ({a['scene']}, {a['size']}, range `{a['range']}`, {a['pixels']} px; {devices}) | "
+                         f"**{a['rough_aim']}**: {a['rough_aim_detail']} |")
+        scenes_without = sorted({r["scene"] for r in runs if r.get("ok")} - {a["scene"] for a in rough})
+        if scenes_without:
+            lines.append(f"| roughness >= 0.5 on {', '.join(scenes_without)} | **not measured**: no material with "
+                         "roughness >= 0.5 in these scenes |")
+    else:
+        reason = gpu.get("reason") if not gpu.get("measured") else \
+            f"no LTC run with an error over the range `{analysis.ROUGH_RANGE}`"
+        lines.append(f"| roughness >= 0.5: the order matching LTC's error at <= {analysis.ROUGH_TIME_RATIO}x LTC's "
+                     f"time | **not measured**: {reason} |")
+    lines.append("")
+    lines.append(f"Device of these statuses: {devices}. " + real_gpu_statement(runs))
     lines.append("")
     return lines
+
+
+def load_line(meta):
+    """The report's line on the machine's load during the run (run.py records it)."""
+    points = [(label, meta[key]) for key, label in (("load_average_start", "at the start"),
+                                                    ("load_average_gpu_start", "before the renderer runs"),
+                                                    ("load_average_end", "at the end")) if meta.get(key)]
+    if not points:
+        return "- Load average: not recorded"
+    return ("- Load average (1, 5, 15 min, as `uptime` prints it; on a shared machine other processes slow every "
+            "figure): " + "; ".join(f"{label} {', '.join(map(str, values))}" for label, values in points))
+
+
+SOFTWARE_DEVICES = ("llvmpipe", "lavapipe", "softpipe", "swrast")
+
+
+def real_gpu_statement(runs):
+    """Whether the GPU section had a hardware device; says so when there was none."""
+    devices = sorted({r["device"] for r in runs if r.get("device")})
+    hardware = [d for d in devices if not any(name in d.lower() for name in SOFTWARE_DEVICES)]
+    if not devices:
+        return "No GPU section: no renderer run succeeded."
+    if hardware:
+        return f"Hardware device(s): {', '.join(hardware)}."
+    return ("No real-GPU section: no GPU was available on this machine; every frame time is of a CPU rasterizer ("
+            f"{', '.join(devices)}), where the SH/LTC ratio follows the arithmetic alone (on a GPU memory and "
+            "occupancy count too).")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -331,12 +453,22 @@ def main(argv=None):
     write_csv(os.path.join(assets, "accuracy.csv"), accuracy_rows,
               ["order", "method", "precision", "max_error", "target", "meets_target"])
     gpu_columns = ["scene", "size", "method", "order", "frames", "ok", "frame_ms_median", "frame_ms_min",
-                   "frame_ms_max", "ltc_time_ratio", "compile_s", "rmse", "max_error", "error_from", "device",
-                   "reason", "command"]
+                   "frame_ms_max", "ltc_time_ratio", "compile_s", "reference", "rmse", "max_error", "error_from",
+                   "device", "reason", "command"]
     write_csv(os.path.join(assets, "gpu_frames.csv"), runs + failed, gpu_columns)
+    write_csv(os.path.join(assets, "gpu_range_errors.csv"),
+              [dict(r, range=t, pixels=e["pixels"], rmse=e["rmse"], max_error=e["max_error"])
+               for r in runs for t, e in (r.get("range_errors") or {}).items()],
+              ["scene", "size", "method", "order", "reference", "range", "pixels", "rmse", "max_error", "error_from",
+               "frame_ms_median", "ltc_time_ratio"])
     answer_rows = analysis.answers(runs, "sh") + analysis.answers(runs, "sh-legendre") if gpu.get("measured") else []
     write_csv(os.path.join(assets, "targets.csv"), answer_rows,
               ["scene", "size", "method", "ltc_ms", "ltc_rmse", "at_ltc_time", "to_ltc_error", "aim", "aim_detail"])
+    range_rows = analysis.range_answers(runs, "sh") + analysis.range_answers(runs, "sh-legendre") \
+        if gpu.get("measured") else []
+    write_csv(os.path.join(assets, "targets_by_roughness.csv"), range_rows,
+              ["scene", "size", "method", "range", "pixels", "ltc_ms", "ltc_rmse", "at_ltc_time", "to_ltc_error",
+               "rough_aim", "rough_aim_detail"])
 
     charts = {}
     if plot.available():
@@ -371,7 +503,9 @@ def main(argv=None):
              f"- Machine: {description.get('cpu')}, {description.get('logical_cpus')} logical CPUs"
              + (f" ({description.get('physical_cores')} physical cores)" if description.get("physical_cores") else "")
              + f", {description.get('os')}, Linux {description.get('kernel')}",
-             f"- Device (GPU section): {', '.join(devices) if devices else 'not measured'}",
+             f"- Device (GPU section): {', '.join(devices) if devices else 'not measured'}. "
+             + real_gpu_statement(runs),
+             load_line(meta),
              f"- Settings: {json.dumps(settings, sort_keys=True)}" if settings else "- Settings: unknown",
              f"- Build type: {meta.get('build_type') or 'unknown'}"]
     for key in ("cpu_command", "accuracy_command"):

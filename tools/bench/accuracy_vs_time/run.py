@@ -3,8 +3,8 @@
 
 Called by tools/bench/run (see tools/bench/README.md); the steps, each announced on stderr:
   1. configure the build directory if needed (Release) and build shclip-bench-cpu,
-     shclip-accuracy-table and shclip-render (a renderer that does not build only makes section 2
-     "not measured");
+     shclip-accuracy-table, shclip-render and shclip-render-reference (a renderer that does not
+     build only makes section 2 "not measured");
   2. CPU: shclip-bench-cpu (time per integral) and shclip-accuracy-table (error per order);
   3. GPU: shclip-render per scene, method and order (measure_gpu.py);
   4. report.py: CSV, PNG and OUT/accuracy-vs-time.md from the raw files saved in
@@ -34,10 +34,10 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 SUBSET_ORDERS = [1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 28, 32, 36, 40]
 FULL_SETTINGS = {"orders": SUBSET_ORDERS, "min_time": 0.1, "repetitions": 3, "polygons": 500,
                  "sh_orders": list(range(2, 9)), "full_size": "1280x720", "full_size_scene": "room_spheres.gltf",
-                 "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": 660}
+                 "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": 720}
 QUICK_SETTINGS = {"orders": [2, 5, 10, 20], "min_time": 0.01, "repetitions": 2, "polygons": 10,
                   "sh_orders": [2, 5], "full_size": None, "full_size_scene": "room_spheres.gltf",
-                  "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 90}
+                  "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 150}
 
 
 def last_line(text):
@@ -95,7 +95,7 @@ def main():
                                      description="Measures what accuracy costs in time and writes "
                                                  "OUT/accuracy-vs-time.md with its CSV files and charts.")
     parser.add_argument("--quick", action="store_true",
-                        help="a smoke run of 1-2 minutes (4 orders, 10 polygons, one scene at 160x90)")
+                        help="a smoke run of about 3 minutes (4 orders, 10 polygons, one scene at 160x90)")
     parser.add_argument("--all-orders", action="store_true", help="CPU benchmark at every order 1..40 "
                         "(default: the subset " + ",".join(map(str, SUBSET_ORDERS)) + ")")
     parser.add_argument("--build-dir", default=os.path.join(ROOT, "build"), help="default: build/")
@@ -103,10 +103,12 @@ def main():
     parser.add_argument("--skip-build", action="store_true", help="use the binaries already in --build-dir")
     parser.add_argument("--no-gpu", action="store_true", help="skip section 2 (reported as not measured)")
     parser.add_argument("--renderer", help="the shclip-render binary (default: BUILD/host/render/shclip-render)")
+    parser.add_argument("--reference-renderer", help="the shclip-render-reference binary (default: "
+                        "BUILD/host/reference/shclip-render-reference)")
     parser.add_argument("--polygons", type=int, help="polygons for the accuracy table")
     parser.add_argument("--frames", type=int, help="frames per renderer run")
     parser.add_argument("--gpu-budget-s", type=float, help="seconds of renderer runs after which the rest are "
-                        "skipped (default 660; --quick 90)")
+                        "skipped (default 720; --quick 150)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="build parallelism")
     parser.add_argument("--command-line", help=argparse.SUPPRESS)  # how tools/bench/run was called
     args = parser.parse_args()
@@ -131,8 +133,8 @@ def main():
         shutil.rmtree(assets)
     os.makedirs(raw)
     meta = {"command": args.command_line or " ".join(shlex.quote(a) for a in sys.argv), "date": date,
-            "machine": machine.describe(), "settings": settings}
-    say(f"machine: {meta['machine']}")
+            "machine": machine.describe(), "settings": settings, "load_average_start": machine.load_average()}
+    say(f"machine: {meta['machine']}; load average {meta['load_average_start']}")
 
     # 1. Build.
     want_gpu = not args.no_gpu
@@ -148,6 +150,8 @@ def main():
             accuracy_reason = build(build_dir, ["shclip-accuracy-table"], args.jobs)
             if want_gpu and not args.renderer:
                 gpu_reason = build(build_dir, ["shclip-render"], args.jobs)
+            if want_gpu and not args.reference_renderer and gpu_reason is None:
+                gpu_reason = build(build_dir, ["shclip-render-reference"], args.jobs)
     meta["build_type"] = cmake_cache_value(build_dir, "CMAKE_BUILD_TYPE")
     if meta["build_type"] and meta["build_type"] != "Release":
         say(f"warning: {build_dir} is a {meta['build_type']} build; timings want Release")
@@ -175,6 +179,8 @@ def main():
     gpu_json = os.path.join(raw, "gpu_runs.json")
     renderer = os.path.abspath(args.renderer) if args.renderer else \
         os.path.join(build_dir, "host", "render", "shclip-render")
+    reference_renderer = os.path.abspath(args.reference_renderer) if args.reference_renderer else \
+        os.path.join(build_dir, "host", "reference", "shclip-render-reference")
     if gpu_reason is None:
         scenes = sorted(glob.glob(os.path.join(ROOT, "assets", "scenes", "*.gltf")))
         if settings["scenes"] != "all":
@@ -182,9 +188,10 @@ def main():
         work = tempfile.mkdtemp(prefix="shclip-bench-render-")
         try:
             say(f"GPU: {renderer} on {len(scenes)} scene(s)")
-            gpu = measure_gpu.measure(renderer, scenes, settings["sh_orders"], settings["full_size"],
-                                      settings["full_size_scene"], settings["error_size"], settings["frames"], work,
-                                      budget_s=settings["gpu_budget_s"])
+            meta["load_average_gpu_start"] = machine.load_average()
+            gpu = measure_gpu.measure(renderer, reference_renderer, scenes, settings["sh_orders"],
+                                      settings["full_size"], settings["full_size_scene"], settings["error_size"],
+                                      settings["frames"], work, budget_s=settings["gpu_budget_s"])
         finally:
             shutil.rmtree(work, ignore_errors=True)
     else:
@@ -196,6 +203,7 @@ def main():
 
     # 4. Report.
     meta["duration_s"] = time.monotonic() - started
+    meta["load_average_end"] = machine.load_average()
     meta_json = os.path.join(raw, "run.json")
     with open(meta_json, "w", encoding="utf-8") as f:
         json.dump(meta, f, indent=1)
