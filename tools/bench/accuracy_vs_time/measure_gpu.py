@@ -56,14 +56,16 @@ def plan_runs(scenes, sh_orders, full_size, full_size_scene, error_size):
     needed), the most important first, in case the time budget cuts the list. Groups (scene,
     size): the full-size scene at the error size, then the other scenes at the error size (the
     errors, per roughness range too, are measured there), then the full-size scene at the full size
-    (720p: timing only, the errors are the error size's). Within the groups, LTC and Arvo (the
-    reference points every ratio needs) and `sh` come first, then `sh-legendre` for every group."""
+    (720p: timing only, the errors are the error size's). Within the groups LTC (the reference
+    point every ratio needs), `sh` and then Arvo (a reference point of the chart, whose Phong
+    reference is the slowest to render) come first, then `sh-legendre` for every group."""
     first = [s for s in scenes if os.path.basename(s) == full_size_scene]
     group_list = [(scene, error_size) for scene in first]
     group_list += [(scene, error_size) for scene in scenes if scene not in first]
     if full_size:
         group_list += [(scene, full_size) for scene in first]
-    primary = [(m, None) for m in REFERENCE_POINT_METHODS] + [(SH_METHODS[0], n) for n in sh_orders]
+    ltc, arvo = REFERENCE_POINT_METHODS
+    primary = [(ltc, None)] + [(SH_METHODS[0], n) for n in sh_orders] + [(arvo, None)]
     secondary = [(m, n) for m in SH_METHODS[1:] for n in sh_orders]
     return ([(scene, size, m, n) for scene, size in group_list for m, n in primary] +
             [(scene, size, m, n) for scene, size in group_list for m, n in secondary])

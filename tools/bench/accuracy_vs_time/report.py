@@ -218,9 +218,9 @@ def gpu_section(gpu, runs, settings):
               "`reference`: `ggx`, the shared Lambert + GGX BRDF of sh, sh-legendre and ltc; `phong`, "
               "`--brdf phong`, the Lambert + Phong BRDF of arvo, so arvo's error is not comparable with the "
               f"others' as a GGX error); the rows at other sizes show the error measured at {error_size}.", "",
-              f"`compile s` is a **cold** compile: Mesa's on-disk shader cache {cache} for every renderer run "
-              "(Mesa 22.3 reads MESA_SHADER_CACHE_DISABLE; MESA_GLSL_CACHE_DISABLE is its deprecated older "
-              "name). It is the renderer's `compile_s`: building the program plus the first, untimed frame "
+              f"`compile s (cold)`: Mesa's on-disk shader cache is {cache}, in every renderer run (the "
+              "variable Mesa 22.3 reads; MESA_GLSL_CACHE_DISABLE is its deprecated older name), so no run reuses "
+              "a shader compiled before. It is the renderer's `compile_s`: building the program plus the first, untimed frame "
               "(llvmpipe compiles the shader to machine code at the first draw), so it includes about one frame "
               "time.", ""]
     reference_lines = []
