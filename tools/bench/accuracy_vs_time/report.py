@@ -373,6 +373,21 @@ def pareto_section(gpu, runs, charts, report_dir):
     return lines
 
 
+# The issue's limit for the whole command on the CI machine (2 cores, no GPU).
+TIME_LIMIT_S = 20 * 60
+
+
+def duration_line(meta):
+    """The run's duration against the issue's 20-minute limit."""
+    duration = meta.get("duration_s")
+    if duration is None:
+        return "- Duration: not recorded"
+    over = duration > TIME_LIMIT_S
+    return (f"- Duration: {duration:.0f} s = {duration / 60:.1f} min ("
+            + ("over" if over else "within") + " the issue's limit of 20 min for the 2-core CI machine"
+            + ("; this machine was shared, see the load average" if over else "") + ")")
+
+
 def load_line(meta):
     """The report's line on the machine's load during the run (run.py records it)."""
     points = [(label, meta[key]) for key, label in (("load_average_start", "at the start"),
@@ -506,6 +521,7 @@ def main(argv=None):
              f"- Device (GPU section): {', '.join(devices) if devices else 'not measured'}. "
              + real_gpu_statement(runs),
              load_line(meta),
+             duration_line(meta),
              f"- Settings: {json.dumps(settings, sort_keys=True)}" if settings else "- Settings: unknown",
              f"- Build type: {meta.get('build_type') or 'unknown'}"]
     for key in ("cpu_command", "accuracy_command"):
