@@ -36,3 +36,4 @@ add_subdirectory(brdf_sh)
 add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU
 add_subdirectory(render)  # shclip-render: the OpenGL deferred renderer and its methods (needs the GPU backends)
 add_subdirectory(monte_carlo)  # the `mc` method: the Monte Carlo estimator as GLSL, tested as C++
+add_subdirectory(demo)  # shclip-demo: the interactive viewer (GLFW, Dear ImGui) of the renderer

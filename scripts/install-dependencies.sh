@@ -15,6 +15,10 @@ packages=(
   # the OpenGL (EGL) and Vulkan backends: headers, loaders, and the software drivers llvmpipe and
   # lavapipe that run them on a machine without a GPU
   libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
+  # shclip-demo (host/demo): the GLFW window, the Dear ImGui panel (a static library with its GLFW
+  # and OpenGL 3 backends), libOpenGL for the window context's GL calls; xvfb and xauth give its
+  # screenshot tests a virtual X display (xvfb-run)
+  libglfw3-dev libimgui-dev libopengl-dev xvfb xauth
   # the fuzz targets (libFuzzer)
   clang libclang-rt-14-dev
 )

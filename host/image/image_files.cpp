@@ -42,6 +42,13 @@ void write_png_image(const std::string& path, const RgbImage& image, const ToneM
   write_rgb_file(path, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data(), nullptr);
 }
 
+void write_rgb8_png_image(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3)
+    throw ImageError(path, "cannot write an image of " + std::to_string(width) + " x " + std::to_string(height) +
+                               " pixels holding " + std::to_string(rgb.size()) + " bytes");
+  write_rgb_file(path, width, height, OIIO::TypeDesc::UINT8, rgb.data(), nullptr);
+}
+
 RgbImage read_exr_image(const std::string& path) {
   auto input = OIIO::ImageInput::open(path);
   if (!input) throw ImageError(path, "cannot open: " + OIIO::geterror());

@@ -102,5 +102,22 @@ TEST_F(ImageFiles, WritingFailsClearly) {
             std::string::npos);
 }
 
+TEST_F(ImageFiles, Rgb8PngHoldsTheBytesAsGiven) {
+  // 3 x 2, every byte different, row 0 first.
+  std::vector<std::uint8_t> bytes(3 * 2 * 3);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(13 * i + 7);
+  write_rgb8_png_image(path("bytes.png"), 3, 2, bytes);
+  auto input = OIIO::ImageInput::open(path("bytes.png"));
+  ASSERT_TRUE(input);
+  ASSERT_EQ(input->spec().width, 3);
+  ASSERT_EQ(input->spec().height, 2);
+  std::vector<std::uint8_t> back(bytes.size());
+  ASSERT_TRUE(input->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+  EXPECT_EQ(back, bytes);
+  bytes.pop_back();
+  EXPECT_NE(error_message([&] { write_rgb8_png_image(path("short.png"), 3, 2, bytes); }).find("holding 17 bytes"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace shclip::host

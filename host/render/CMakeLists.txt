@@ -58,7 +58,7 @@ shclip_add_host_unit_tests(shclip_host_render light_polygon_triangulation_test e
 if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test render_tool_test)
+  foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test render_tool_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")

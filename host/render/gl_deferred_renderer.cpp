@@ -414,6 +414,20 @@ void GlDeferredRenderer::set_monte_carlo_first_frame(int first_frame) {
   monte_carlo_first_frame_ = first_frame;
 }
 
+void GlDeferredRenderer::update_lights() {
+  if (scene_.lights.size() != lights_.size())
+    throw InvalidInput("the scene has " + std::to_string(scene_.lights.size()) + " lights, the renderer uploaded " +
+                       std::to_string(lights_.size()));
+  context_->make_current();
+  const gpu::GlFunctions& gl = context_->gl();
+  const std::vector<PackedRenderLight> packed_lights = pack_render_lights(scene_.lights);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, light_buffer_);
+  gl.BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedRenderLight)),
+                   packed_lights.data());
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  context_->check_error("updating the lights");
+}
+
 GpuGBuffer GlDeferredRenderer::render_gbuffer() {
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();

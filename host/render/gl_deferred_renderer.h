@@ -101,6 +101,11 @@ class GlDeferredRenderer {
   // Runs the G-buffer pass alone and reads it back.
   GpuGBuffer render_gbuffer();
 
+  // Re-uploads the scene's lights to the lighting pass (the interactive demo, host/demo, edits
+  // their radiance). Materials and the camera are read from the scene at every frame and need no
+  // call; the lights' geometry and count must not change (InvalidInput if the count did).
+  void update_lights();
+
  private:
   struct MeshBuffers {
     unsigned vertex_array = 0, vertex_buffer = 0, index_buffer = 0;

@@ -1,0 +1,53 @@
+# shclip-demo: the interactive viewer (README.md): a GLFW window with an OpenGL 4.5 context (EGL),
+# a Dear ImGui panel (Debian's libimgui-dev: a static library with its GLFW and OpenGL 3 backends),
+# the OpenGL deferred renderer of host/render drawing offscreen, the CPU reference in the
+# background. Skipped (STATUS message) without host/render, GLFW or ImGui.
+if(NOT TARGET shclip_host_render)
+  message(STATUS "host/demo skipped: needs host/render")
+  return()
+endif()
+find_package(glfw3 3.3 QUIET)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+endif()
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+if(NOT glfw3_FOUND OR NOT IMGUI_FOUND OR NOT TARGET OpenGL::OpenGL)
+  message(STATUS "host/demo skipped: needs GLFW 3.3 (libglfw3-dev), Dear ImGui (libimgui-dev) and libOpenGL")
+  return()
+endif()
+
+# The parts without a window (unit-tested without a display) ...
+shclip_add_host_library(shclip_host_demo_core orbit_camera_controller.cpp background_reference.cpp demo_options.cpp)
+target_link_libraries(shclip_host_demo_core PUBLIC shclip_host_render)
+# ... and the window, the panel and the loop.
+shclip_add_host_library(shclip_host_demo demo_window.cpp image_texture.cpp demo_panel.cpp demo_app.cpp)
+target_link_libraries(shclip_host_demo PUBLIC shclip_host_demo_core PRIVATE glfw PkgConfig::IMGUI OpenGL::OpenGL)
+target_compile_definitions(shclip_host_demo PRIVATE GL_GLEXT_PROTOTYPES)
+
+add_executable(shclip-demo demo_main.cpp)
+target_compile_options(shclip-demo PRIVATE -Wall -Wextra -Wpedantic)
+# libimgui.a's backends call dlopen (its OpenGL loader) and GLFW.
+target_link_libraries(shclip-demo PRIVATE shclip_host_demo glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+
+shclip_add_host_unit_tests(shclip_host_demo_core orbit_camera_controller_test background_reference_test demo_options_test)
+if(SHCLIP_BUILD_TESTS)
+  # The executable's tests (label demo): the help and error paths (no display needed) and, under
+  # xvfb-run, screenshots of the window. xvfb-run (package xvfb) is found at configure time; a test
+  # that needs it says so and skips when it is absent (CI installs it).
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  find_program(SHCLIP_XVFB_RUN xvfb-run)
+  if(NOT SHCLIP_XVFB_RUN)
+    message(STATUS "xvfb-run not found: the demo's screenshot tests will skip (install xvfb and xauth)")
+    set(SHCLIP_XVFB_RUN "")
+  endif()
+  add_executable(demo_tool_test demo_tool_test.cpp)
+  target_link_libraries(demo_tool_test PRIVATE shclip_host_render GTest::gtest_main)
+  target_compile_definitions(demo_tool_test PRIVATE SHCLIP_DEMO_PATH="$<TARGET_FILE:shclip-demo>"
+                             SHCLIP_RENDER_PATH="$<TARGET_FILE:shclip-render>" SHCLIP_XVFB_RUN="${SHCLIP_XVFB_RUN}"
+                             SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")
+  add_dependencies(demo_tool_test shclip-demo shclip-render)
+  # One virtual X server at a time: concurrent `xvfb-run -a` can pick the same display number.
+  gtest_discover_tests(demo_tool_test PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display DISCOVERY_TIMEOUT 60)
+endif()

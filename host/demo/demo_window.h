@@ -1,0 +1,55 @@
+// The demo's window: GLFW (3.3) with an OpenGL 4.5 core context created through EGL, and Dear
+// ImGui (1.86, Debian's libimgui-dev, its GLFW and OpenGL 3 backends) drawing into it.
+//
+// The context is an EGL one (GLFW_EGL_CONTEXT_API) because the renderer's own context
+// (host/gpu_compute/gl_context.h) is an EGL one too: with a GLX window context current (GLFW's
+// default on X11), the renderer's eglMakeCurrent fails with EGL_BAD_ACCESS (0x3002; tried under
+// Xvfb, libglvnd + Mesa 22.3), while switching between two EGL contexts (of different EGL
+// displays) is ordinary eglMakeCurrent.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace shclip::host {
+
+class DemoWindow {
+ public:
+  // A width x height window (not resizable: the renderer draws at that size) with ImGui set up.
+  // Throws std::runtime_error naming the problem (no display, no OpenGL 4.5 context, ...).
+  DemoWindow(const std::string& title, int width, int height);
+  ~DemoWindow();
+  DemoWindow(const DemoWindow&) = delete;
+  DemoWindow& operator=(const DemoWindow&) = delete;
+
+  // Makes the window's context current on this thread (the renderer makes its own current).
+  void make_current();
+  // Processes events and starts an ImGui frame (makes the context current first).
+  void begin_frame();
+  // Draws ImGui's frame into the back buffer (the context must be current); then the back buffer
+  // may be read (read_back_buffer) before present() shows it.
+  void render_imgui();
+  void present();
+  bool should_close() const;
+  void request_close();
+
+  // The back buffer's pixels, RGB8, row 0 at the top, framebuffer_width x framebuffer_height.
+  std::vector<std::uint8_t> read_back_buffer() const;
+  int framebuffer_width() const { return framebuffer_width_; }
+  int framebuffer_height() const { return framebuffer_height_; }
+  // "OpenGL <version> on <renderer>" of the window's context.
+  const std::string& description() const { return description_; }
+
+ private:
+  void shut_down();  // ImGui's backends and context, the window, GLFW (what was made)
+  GLFWwindow* window_ = nullptr;
+  bool imgui_context_ = false, imgui_glfw_ = false, imgui_opengl_ = false;
+  int framebuffer_width_ = 0, framebuffer_height_ = 0;
+  std::string description_;
+};
+
+}  // namespace shclip::host
