@@ -18,19 +18,20 @@ if(NOT glfw3_FOUND OR NOT IMGUI_FOUND OR NOT TARGET OpenGL::OpenGL)
 endif()
 
 # The parts without a window (unit-tested without a display) ...
-shclip_add_host_library(shclip_host_demo_core orbit_camera_controller.cpp background_reference.cpp demo_options.cpp)
+shclip_add_host_library(shclip_host_demo_core orbit_camera_controller.cpp background_reference.cpp demo_options.cpp
+                        material_edit.cpp)
 target_link_libraries(shclip_host_demo_core PUBLIC shclip_host_render)
 # ... and the window, the panel and the loop.
 shclip_add_host_library(shclip_host_demo demo_window.cpp image_texture.cpp demo_panel.cpp demo_app.cpp)
 target_link_libraries(shclip_host_demo PUBLIC shclip_host_demo_core PRIVATE glfw PkgConfig::IMGUI OpenGL::OpenGL)
-target_compile_definitions(shclip_host_demo PRIVATE GL_GLEXT_PROTOTYPES)
 
 add_executable(shclip-demo demo_main.cpp)
 target_compile_options(shclip-demo PRIVATE -Wall -Wextra -Wpedantic)
 # libimgui.a's backends call dlopen (its OpenGL loader) and GLFW.
 target_link_libraries(shclip-demo PRIVATE shclip_host_demo glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
-shclip_add_host_unit_tests(shclip_host_demo_core orbit_camera_controller_test background_reference_test demo_options_test)
+shclip_add_host_unit_tests(shclip_host_demo_core orbit_camera_controller_test background_reference_test demo_options_test
+                           material_edit_test)
 if(SHCLIP_BUILD_TESTS)
   # The executable's tests (label demo): the help and error paths (no display needed) and, under
   # xvfb-run, screenshots of the window. xvfb-run (package xvfb) is found at configure time; a test

@@ -86,6 +86,26 @@ void DemoApp::request_reference() {
   reference_.request(scene_, options_.width, options_.height, reference_brdf(), options_.reference_threads);
 }
 
+std::optional<ScriptedMouse> DemoApp::scripted_mouse(int frame) const {
+  if (!options_.scripted_drag && options_.wheel_steps == 0.0f) return std::nullopt;
+  ScriptedMouse mouse;
+  if (options_.scripted_drag) {
+    // At the start, released, until kScriptedPressFrame (ImGui shows an auto-sized window from
+    // its second frame, and decides what a click is over from the previous frame's windows);
+    // then pressed, moving in equal steps from the start to the end at the last frame.
+    const int moves = options_.frames - 1 - kScriptedPressFrame;
+    const float t = frame <= kScriptedPressFrame ? 0.0f
+                                                 : static_cast<float>(frame - kScriptedPressFrame) / static_cast<float>(moves);
+    mouse.x = options_.drag_from_x + t * (options_.drag_to_x - options_.drag_from_x);
+    mouse.y = options_.drag_from_y + t * (options_.drag_to_y - options_.drag_from_y);
+    mouse.left_button_down = frame >= kScriptedPressFrame;
+  } else {
+    mouse.x = mouse.y = -1.0f;  // outside the window
+  }
+  if (frame == kScriptedPressFrame) mouse.wheel_steps = options_.wheel_steps;
+  return mouse;
+}
+
 void DemoApp::handle_input() {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
@@ -175,6 +195,7 @@ void DemoApp::update_readout() {
   readout_.wall_milliseconds = last_times_.wall_milliseconds;
   readout_.median_frame_milliseconds =
       median(std::vector<double>(recent_frame_milliseconds_.begin(), recent_frame_milliseconds_.end()));
+  readout_.median_frame_count = static_cast<int>(recent_frame_milliseconds_.size());
   readout_.compile_seconds = last_compile_seconds_;
   readout_.monte_carlo_frames = settings_.method == ShadingMethod::mc ? monte_carlo_frames_ : 0;
   readout_.yaw_degrees = controller_->yaw_degrees();
@@ -228,8 +249,9 @@ void DemoApp::print_summary(int frames) const {
               readout_.median_frame_milliseconds);
   std::printf("reference: %s\n", readout_.reference_status.c_str());
   const glm::dvec3 position = scene_.camera.position();
-  std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f", readout_.frame_milliseconds,
-              readout_.median_frame_milliseconds, position.x, position.y, position.z);
+  std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f yaw=%.4f pitch=%.4f zoom=%.4f",
+              readout_.frame_milliseconds, readout_.median_frame_milliseconds, position.x, position.y, position.z,
+              controller_->yaw_degrees(), controller_->pitch_degrees(), controller_->zoom_factor());
   if (readout_.difference)
     std::printf(" rmse=%.6g relative_rmse=%.6g max_error=%.6g", readout_.difference->rmse,
                 readout_.difference->relative_rmse, readout_.difference->max_abs_error);
@@ -245,10 +267,15 @@ int DemoApp::run() {
       std::fprintf(stderr, "shclip-demo: error: the reference failed: %s\n", reference_.error().c_str());
       return 1;
     }
+    if (options_.orbit_after_reference_yaw_degrees != 0.0 || options_.orbit_after_reference_pitch_degrees != 0.0) {
+      controller_->orbit(options_.orbit_after_reference_yaw_degrees, options_.orbit_after_reference_pitch_degrees);
+      camera_moved();
+    }
   }
   int frame = 0;
   while (!window_->should_close()) {
-    window_->begin_frame();
+    const std::optional<ScriptedMouse> mouse = scripted_mouse(frame);
+    window_->begin_frame(mouse ? &*mouse : nullptr);
     handle_input();
     render_scene();
     update_readout();

@@ -50,6 +50,8 @@ class DemoApp {
   void update_readout();
   void print_summary(int frames) const;
   ReferenceBrdf reference_brdf() const;
+  // The scripted mouse of frame `frame` (options' --drag, --wheel), or nothing.
+  std::optional<ScriptedMouse> scripted_mouse(int frame) const;
 
   DemoOptions options_;
   Scene scene_;  // what the renderer draws (it keeps a reference): edited in place

@@ -13,7 +13,8 @@ namespace shclip::host {
 const char* const kDemoUsage =
     "usage: shclip-demo SCENE.gltf [--size WxH] [--method sh|sh-legendre|ltc|arvo|mc] [--order N]\n"
     "                   [--exposure STOPS] [--frames K --screenshot FILE.png] [--orbit YAW,PITCH]\n"
-    "                   [--zoom F] [--no-panel] [--wait-for-reference] [--reference-threads N]\n";
+    "                   [--zoom F] [--drag X0,Y0,X1,Y1] [--wheel STEPS] [--no-panel] [--wait-for-reference [--orbit-after-reference YAW,PITCH]]\n"
+    "                   [--reference-threads N]\n";
 
 const char* const kDemoHelp =
     "\n"
@@ -34,9 +35,14 @@ const char* const kDemoHelp =
     "  --orbit YAW,PITCH      orbit the camera by these degrees before the first frame (positive yaw\n"
     "                         to the camera's right, positive pitch up over the scene)\n"
     "  --zoom F               multiply the distance to the orbit pivot by F (< 1 closer) first\n"
+    "  --drag X0,Y0,X1,Y1     with --frames K >= 4: a scripted left-button drag (window pixels),\n"
+    "                         pressed from the third frame, at X1,Y1 in the last; handled like\n"
+    "                         the real mouse\n"
+    "  --wheel STEPS          a scripted mouse-wheel turn at the third frame (positive: closer)\n"
     "  --no-panel             hide the panel (key H toggles it)\n"
     "  --wait-for-reference   render the CPU reference of the first view before the first frame and\n"
     "                         wait for it (so the RMSE is shown from the first frame)\n"
+    "  --orbit-after-reference YAW,PITCH  then orbit the camera (the reference is stale in the frames)\n"
     "  --reference-threads N  CPU threads of the reference (default 1: the other core draws)\n"
     "\n"
     "Mouse: left drag orbits, the wheel zooms. Keys: R resets the camera to the scene's, M / Shift+M\n"
@@ -65,6 +71,28 @@ bool parse_real(const std::string& text, double& value) {
   const double number = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(number)) return false;
   value = number;
+  return true;
+}
+
+// "A,B,...": exactly `count` finite numbers separated by commas.
+bool parse_real_list(const std::string& text, std::size_t count, double* values) {
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i + 1 == count;
+    if (last != (comma == std::string::npos)) return false;
+    if (!parse_real(text.substr(start, last ? std::string::npos : comma - start), values[i])) return false;
+    start = comma + 1;
+  }
+  return true;
+}
+
+// "YAW,PITCH".
+bool parse_angle_pair(const std::string& text, double& yaw, double& pitch) {
+  double pair[2];
+  if (!parse_real_list(text, 2, pair)) return false;
+  yaw = pair[0];
+  pitch = pair[1];
   return true;
 }
 
@@ -97,7 +125,8 @@ std::optional<DemoOptions> parse_demo_options(int argc, const char* const* argv,
       continue;
     }
     if (flag != "--size" && flag != "--method" && flag != "--order" && flag != "--exposure" && flag != "--frames" &&
-        flag != "--screenshot" && flag != "--orbit" && flag != "--zoom" && flag != "--reference-threads") {
+        flag != "--screenshot" && flag != "--orbit" && flag != "--zoom" && flag != "--reference-threads" &&
+        flag != "--orbit-after-reference" && flag != "--drag" && flag != "--wheel") {
       error = "unknown option '" + flag + "'";
       return std::nullopt;
     }
@@ -137,10 +166,24 @@ std::optional<DemoOptions> parse_demo_options(int argc, const char* const* argv,
     } else if (flag == "--zoom") {
       if (!parse_real(value, options.zoom) || !(options.zoom > 0)) return bad("a positive number");
     } else if (flag == "--orbit") {
-      const std::size_t comma = value.find(',');
-      if (comma == std::string::npos || !parse_real(value.substr(0, comma), options.orbit_yaw_degrees) ||
-          !parse_real(value.substr(comma + 1), options.orbit_pitch_degrees))
+      if (!parse_angle_pair(value, options.orbit_yaw_degrees, options.orbit_pitch_degrees))
         return bad("YAW,PITCH in degrees, e.g. 30,-10");
+    } else if (flag == "--orbit-after-reference") {
+      if (!parse_angle_pair(value, options.orbit_after_reference_yaw_degrees,
+                            options.orbit_after_reference_pitch_degrees))
+        return bad("YAW,PITCH in degrees, e.g. 30,-10");
+    } else if (flag == "--drag") {
+      double corners[4];
+      if (!parse_real_list(value, 4, corners)) return bad("X0,Y0,X1,Y1 in window pixels");
+      options.scripted_drag = true;
+      options.drag_from_x = static_cast<float>(corners[0]);
+      options.drag_from_y = static_cast<float>(corners[1]);
+      options.drag_to_x = static_cast<float>(corners[2]);
+      options.drag_to_y = static_cast<float>(corners[3]);
+    } else if (flag == "--wheel") {
+      double steps = 0;
+      if (!parse_real(value, steps) || std::abs(steps) > 100) return bad("a number of steps in [-100, 100]");
+      options.wheel_steps = static_cast<float>(steps);
     } else {  // --screenshot
       if (!ends_with(value, ".png")) return bad("a file name ending in .png");
       options.screenshot = value;
@@ -152,6 +195,15 @@ std::optional<DemoOptions> parse_demo_options(int argc, const char* const* argv,
   }
   if (!options.screenshot.empty() && options.frames == 0) {
     error = "--screenshot needs --frames K (the non-interactive mode)";
+    return std::nullopt;
+  }
+  if (options.scripted_drag && options.frames < kScriptedPressFrame + 2) {
+    error = "--drag needs --frames K with K >= " + std::to_string(kScriptedPressFrame + 2);
+    return std::nullopt;
+  }
+  if ((options.orbit_after_reference_yaw_degrees != 0.0 || options.orbit_after_reference_pitch_degrees != 0.0) &&
+      !options.wait_for_reference) {
+    error = "--orbit-after-reference needs --wait-for-reference";
     return std::nullopt;
   }
   return options;

@@ -33,7 +33,8 @@ TEST(DemoOptions, DefaultsAndEveryOption) {
   const std::optional<DemoOptions> all =
       parse({"--size", "320x180", "--method", "ltc", "--order", "3", "--exposure", "-1.5", "--frames", "4",
              "--screenshot", "out.png", "--orbit", "30,-10.5", "--zoom", "0.5", "--no-panel", "--wait-for-reference",
-             "--reference-threads", "2", "s.gltf"},
+             "--reference-threads", "2", "--orbit-after-reference", "5,6", "--drag", "1,2.5,3,4", "--wheel", "-2",
+             "s.gltf"},
             error);
   ASSERT_TRUE(all) << error;
   EXPECT_EQ(all->width, 320);
@@ -49,6 +50,14 @@ TEST(DemoOptions, DefaultsAndEveryOption) {
   EXPECT_FALSE(all->show_panel);
   EXPECT_TRUE(all->wait_for_reference);
   EXPECT_EQ(all->reference_threads, 2);
+  EXPECT_DOUBLE_EQ(all->orbit_after_reference_yaw_degrees, 5.0);
+  EXPECT_DOUBLE_EQ(all->orbit_after_reference_pitch_degrees, 6.0);
+  EXPECT_TRUE(all->scripted_drag);
+  EXPECT_FLOAT_EQ(all->drag_from_x, 1.0f);
+  EXPECT_FLOAT_EQ(all->drag_from_y, 2.5f);
+  EXPECT_FLOAT_EQ(all->drag_to_x, 3.0f);
+  EXPECT_FLOAT_EQ(all->drag_to_y, 4.0f);
+  EXPECT_FLOAT_EQ(all->wheel_steps, -2.0f);
 }
 
 TEST(DemoOptions, RejectsBadUsageNamingTheProblem) {
@@ -67,6 +76,13 @@ TEST(DemoOptions, RejectsBadUsageNamingTheProblem) {
   EXPECT_NE(error_of({"a.gltf", "--exposure", "nan"}).find("bad --exposure"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--frames", "2", "--screenshot", "a.jpg"}).find(".png"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--screenshot", "a.png"}).find("needs --frames"), std::string::npos);
+  EXPECT_NE(error_of({"a.gltf", "--frames", "3", "--drag", "1,2,3"}).find("X0,Y0,X1,Y1"), std::string::npos);
+  EXPECT_NE(error_of({"a.gltf", "--frames", "3", "--drag", "1,2,3,4,5"}).find("X0,Y0,X1,Y1"), std::string::npos);
+  EXPECT_EQ(error_of({"a.gltf", "--frames", "3", "--drag", "1,2,3,4"}), "--drag needs --frames K with K >= 4");
+  EXPECT_NE(error_of({"a.gltf", "--wheel", "1e9"}).find("bad --wheel"), std::string::npos);
+  EXPECT_EQ(error_of({"a.gltf", "--orbit-after-reference", "10,0"}), "--orbit-after-reference needs --wait-for-reference");
+  EXPECT_NE(error_of({"a.gltf", "--wait-for-reference", "--orbit-after-reference", "10"}).find("YAW,PITCH"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -9,14 +9,9 @@
 #include <string>
 
 #include "gl_deferred_renderer.h"  // kMinimumShOrder, kMaximumShOrder
+#include "material_edit.h"
 
 namespace shclip::host {
-
-Material with_metallic_roughness(const Material& material, glm::vec3 base_color, float metallic, float roughness) {
-  return make_metallic_roughness_material(
-      material.name, base_color, metallic, roughness, material.double_sided,
-      material.phong_exponent_from_file ? std::optional<float>(material.phong_exponent) : std::nullopt);
-}
 
 namespace {
 
@@ -39,8 +34,10 @@ bool method_combo(ShadingMethod& method) {
 
 void timing_section(const DemoReadout& readout) {
   // GL timer queries: the frame (G-buffer + lighting) and the lighting pass alone.
-  ImGui::Text("GPU %.1f ms/frame (lighting %.1f)", readout.frame_milliseconds, readout.lighting_milliseconds);
-  ImGui::Text("median %.1f ms, CPU clock %.1f ms", readout.median_frame_milliseconds, readout.wall_milliseconds);
+  ImGui::Text("GPU frame %.1f ms", readout.frame_milliseconds);
+  ImGui::Text("  lighting pass %.1f ms", readout.lighting_milliseconds);
+  ImGui::Text("  median of %d: %.1f ms", readout.median_frame_count, readout.median_frame_milliseconds);
+  ImGui::Text("CPU clock %.1f ms", readout.wall_milliseconds);
   if (readout.compile_seconds > 0) ImGui::Text("last shader compile %.2f s", readout.compile_seconds);
   if (readout.monte_carlo_frames > 0) ImGui::Text("mc: mean of %d frame(s)", readout.monte_carlo_frames);
 }

@@ -30,7 +30,8 @@ struct DemoReadout {
   std::string device;
   int width = 0, height = 0;
   double frame_milliseconds = 0, lighting_milliseconds = 0, wall_milliseconds = 0;  // last frame
-  double median_frame_milliseconds = 0;  // over the recent frames (GPU timer)
+  double median_frame_milliseconds = 0;  // over the recent frames (GPU timer) ...
+  int median_frame_count = 0;            // ... this many (at most 32)
   double compile_seconds = 0;            // the last shader compilation
   int monte_carlo_frames = 0;            // mc: frames in the running mean
   double yaw_degrees = 0, pitch_degrees = 0, zoom = 1;
@@ -50,9 +51,5 @@ struct DemoPanelActions {
 
 // Draws the panel into the current ImGui frame.
 DemoPanelActions draw_demo_panel(DemoSettings& settings, Scene& scene, const DemoReadout& readout);
-
-// The material with new glTF factors and its derived parameters recomputed
-// (make_metallic_roughness_material), its other fields kept.
-Material with_metallic_roughness(const Material& material, glm::vec3 base_color, float metallic, float roughness);
 
 }  // namespace shclip::host

@@ -72,13 +72,15 @@ class DemoTool : public ::testing::Test {
   GTEST_SKIP() << "xvfb-run was not found at configure time (install the xvfb and xauth packages): "   \
                   "the demo needs an X display"
 
-// The value of `key=` in the demo's or shclip-render's machine-readable line.
+// The value of `key=` in the demo's or shclip-render's machine-readable line (the key at the start
+// of a line or after a space, so "rmse" does not match "relative_rmse"); "" when absent.
 std::string value_of(const std::string& output, const std::string& key) {
-  const std::size_t start = output.find(" " + key + "=") != std::string::npos ? output.find(" " + key + "=") + 1
-                                                                               : output.find(key + "=");
-  if (start == std::string::npos) return "";
-  const std::size_t value = start + key.size() + 1;
-  return output.substr(value, output.find_first_of(" \n", value) - value);
+  for (std::size_t at = output.find(key + "="); at != std::string::npos; at = output.find(key + "=", at + 1)) {
+    if (at != 0 && output[at - 1] != ' ' && output[at - 1] != '\n') continue;
+    const std::size_t value = at + key.size() + 1;
+    return output.substr(value, output.find_first_of(" \n", value) - value);
+  }
+  return "";
 }
 
 // Mean over the values of |first - second| (8-bit images read as [0, 1]).
@@ -190,6 +192,27 @@ TEST_F(DemoTool, MethodAndOrbitChangeTheImage) {
   EXPECT_EQ(value_of(ltc.output, "camera"), value_of(arvo.output, "camera"));
 }
 
+TEST_F(DemoTool, ScriptedMouseDragOrbitsAndTheWheelZooms) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  // 320x180: the panel covers x < 254; the image to its right takes the mouse. A 50-pixel drag
+  // to the right and 20 down (pressed at frame 2, moved over frames 3 to 5): 0.4 degrees per
+  // pixel, yaw -20, pitch +8.
+  const std::string common = "'" + kScene + "' --size 320x180 --method ltc --frames 6 ";
+  const ProgramRun drag = run_demo_on_xvfb(common + "--drag 260,80,310,100");
+  ASSERT_EQ(drag.exit_code, 0) << drag.output;
+  EXPECT_EQ(value_of(drag.output, "yaw"), "-20.0000") << drag.output;
+  EXPECT_EQ(value_of(drag.output, "pitch"), "8.0000") << drag.output;
+  // The same drag over the panel moves the panel's widgets, not the camera.
+  const ProgramRun over_panel = run_demo_on_xvfb(common + "--drag 60,150,110,170");
+  ASSERT_EQ(over_panel.exit_code, 0) << over_panel.output;
+  EXPECT_EQ(value_of(over_panel.output, "yaw"), "0.0000") << over_panel.output;
+  EXPECT_EQ(value_of(over_panel.output, "pitch"), "0.0000") << over_panel.output;
+  // Two wheel steps (the mouse outside the panel): the distance times 0.9^2.
+  const ProgramRun wheel = run_demo_on_xvfb(common + "--drag 300,170,300,170 --wheel 2");
+  ASSERT_EQ(wheel.exit_code, 0) << wheel.output;
+  EXPECT_EQ(value_of(wheel.output, "zoom"), "0.8100") << wheel.output;
+}
+
 TEST_F(DemoTool, RmseAgainstTheBackgroundReferenceEqualsShclipRenders) {
   SHCLIP_REQUIRE_XVFB_RUN();
   const ProgramRun demo =
@@ -205,6 +228,16 @@ TEST_F(DemoTool, RmseAgainstTheBackgroundReferenceEqualsShclipRenders) {
   ASSERT_NE(value_of(render.output, "rmse"), "");
   EXPECT_EQ(value_of(demo.output, "rmse"), value_of(render.output, "rmse")) << demo.output << render.output;
   EXPECT_EQ(value_of(demo.output, "max_error"), value_of(render.output, "max_error"));
+}
+
+TEST_F(DemoTool, ReferenceIsStaleAfterTheCameraMoved) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  const ProgramRun demo = run_demo_on_xvfb("'" + kScene + "' --size 64x36 --method ltc --frames 1 --wait-for-reference " +
+                                           "--reference-threads 2 --orbit-after-reference 10,0 --screenshot '" +
+                                           path("stale.png") + "'");
+  ASSERT_EQ(demo.exit_code, 0) << demo.output;
+  EXPECT_NE(demo.output.find("reference: Reference stale: the camera"), std::string::npos) << demo.output;
+  EXPECT_EQ(value_of(demo.output, "rmse"), "") << demo.output;  // no RMSE against a stale reference
 }
 
 TEST_F(DemoTool, MonteCarloMeanConvergesTowardsTheReference) {

@@ -79,11 +79,17 @@ void DemoWindow::shut_down() {
 
 void DemoWindow::make_current() { glfwMakeContextCurrent(window_); }
 
-void DemoWindow::begin_frame() {
+void DemoWindow::begin_frame(const ScriptedMouse* mouse) {
   glfwPollEvents();
   make_current();
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  ImGui_ImplGlfw_NewFrame();  // reads the real mouse into ImGui's IO ...
+  if (mouse) {                // ... which the script overrides before ImGui::NewFrame uses it
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(mouse->x, mouse->y);
+    io.MouseDown[ImGuiMouseButton_Left] = mouse->left_button_down;
+    io.MouseWheel += mouse->wheel_steps;
+  }
   ImGui::NewFrame();
 }
 

@@ -17,6 +17,14 @@ struct GLFWwindow;
 
 namespace shclip::host {
 
+// Mouse state that replaces the real one for a frame (scripted input in tests): the cursor in
+// window pixels, the left button, wheel steps (added to the real ones).
+struct ScriptedMouse {
+  float x = 0, y = 0;
+  bool left_button_down = false;
+  float wheel_steps = 0;
+};
+
 class DemoWindow {
  public:
   // A width x height window (not resizable: the renderer draws at that size) with ImGui set up.
@@ -28,8 +36,9 @@ class DemoWindow {
 
   // Makes the window's context current on this thread (the renderer makes its own current).
   void make_current();
-  // Processes events and starts an ImGui frame (makes the context current first).
-  void begin_frame();
+  // Processes events and starts an ImGui frame (makes the context current first); with `mouse`,
+  // ImGui sees that mouse state instead of the real one (before it decides what the mouse is over).
+  void begin_frame(const ScriptedMouse* mouse = nullptr);
   // Draws ImGui's frame into the back buffer (the context must be current); then the back buffer
   // may be read (read_back_buffer) before present() shows it.
   void render_imgui();
