@@ -90,12 +90,12 @@ bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
 // invocations), and the whole group then computes wrong results without any error. Where it is
 // defined, a polygon whose rule would take more iterations uses the boundary formulas instead (in
 // float they lose ~eps / r on a polygon of angular size r). host/gpu_compute sets it for CPU drivers.
-// Loop iterations of one piece: 36 nodes, each an SH evaluation (zero fill, the m and l loops) and
-// the N^2 sums, plus the walk to the next piece.
+// Loop iterations of one piece: 36 nodes, each summing the SH basis in place (its m and l loops,
+// N (N + 1) / 2 + N iterations), plus the walk to the next piece.
 #ifndef SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 #define SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 float shclip_small_polygon_piece_loop_iterations(int order) {
-  float node = float(SHCLIP_MAX_COEFFICIENT_COUNT + order * (order + 1) / 2 + order + order * order + 1);
+  float node = float(order * (order + 1) / 2 + order + 1);
   return float(SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS) * node + 64.0;
 }
 #endif
@@ -490,16 +490,13 @@ ShclipCubatureNode shclip_small_polygon_cursor_node(ShclipSmallPolygonCursor cur
 void shclip_project_small_polygon(ShclipPolygon polygon, int order,
                                   out float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT]) {
   for (int i = 0; i < SHCLIP_MAX_COEFFICIENT_COUNT; ++i) basis_integrals[i] = 0.0;
-  int count = order * order;
-  float values[SHCLIP_MAX_COEFFICIENT_COUNT];
   int node_count = shclip_small_polygon_node_count(order);
   ShclipSmallPolygonCursor cursor =
       shclip_next_small_polygon_piece(polygon, shclip_begin_small_polygon_pieces(polygon, order));
   while (cursor.has_piece) {
     for (int node_index = 0; node_index < node_count; ++node_index) {
       ShclipCubatureNode node = shclip_small_polygon_cursor_node(cursor, node_index);
-      shclip_evaluate_spherical_harmonics(order, node.direction, values);
-      for (int k = 0; k < count; ++k) basis_integrals[k] += node.weight * values[k];
+      shclip_add_weighted_spherical_harmonics(order, node.direction, node.weight, basis_integrals);
     }
     cursor = shclip_next_small_polygon_piece(polygon, cursor);
   }

@@ -16,24 +16,23 @@ int shclip_spherical_harmonic_index(int band, int m) {
 }
 #endif
 
-// Writes the order^2 basis functions at `direction` (any non-zero length; it is normalised) to
-// values[0 .. order^2 - 1] and 0 to the rest. An order outside 1..SHCLIP_MAX_ORDER writes zeros.
-// Normalised associated-Legendre functions divided by sin^m(theta),
+// Adds weight * y_i(direction) to sums[i] for the order^2 basis functions (any non-zero length
+// direction; it is normalised) and leaves the rest; an order outside 1..SHCLIP_MAX_ORDER adds
+// nothing. Normalised associated-Legendre functions divided by sin^m(theta),
 //   Q(l,m) = K(l,m) P(l,m)(z) / sin^m(theta), a polynomial in z = cos(theta):
 //   Q(0,0) = 1/sqrt(4 pi),  Q(m,m) = -sqrt((2m+1)/(2m)) Q(m-1,m-1)  (Condon-Shortley sign),
 //   Q(m+1,m) = sqrt(2m+3) z Q(m,m),
 //   Q(l,m) = a(l,m) (z Q(l-1,m) - b(l,m) Q(l-2,m)),  a = sqrt((4l^2-1)/(l^2-m^2)),
 //            b = sqrt(((l-1)^2-m^2)/(4(l-1)^2-1))   (the coefficients are generated tables);
 // the azimuthal factors sin^m(theta) cos(m phi) and sin^m(theta) sin(m phi) are the real and
-// imaginary parts of (x + i y)^m, so no trigonometric function is called.
-#ifndef SHCLIP_EVALUATE_SPHERICAL_HARMONICS
-#define SHCLIP_EVALUATE_SPHERICAL_HARMONICS
-void shclip_evaluate_spherical_harmonics(int order, vec3 direction,
-                                         out float values[SHCLIP_MAX_COEFFICIENT_COUNT]) {
-  bool valid_order = order >= 1 && order <= SHCLIP_MAX_ORDER;
-  int count = valid_order ? order * order : 0;
-  for (int i = count; i < SHCLIP_MAX_COEFFICIENT_COUNT; ++i) values[i] = 0.0;
-  if (!valid_order) return;
+// imaginary parts of (x + i y)^m, so no trigonometric function is called. Summing in place
+// (the small-polygon rule's nodes) saves a loop over the N^2 values per call, which counts on CPU
+// drivers (small_polygon_cubature.glsl: SHCLIP_SMALL_POLYGON_LOOP_BUDGET).
+#ifndef SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
+#define SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
+void shclip_add_weighted_spherical_harmonics(int order, vec3 direction, float weight,
+                                             inout float sums[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  if (!(order >= 1 && order <= SHCLIP_MAX_ORDER)) return;
   vec3 u = shclip_normalize(direction);
   float z = u.z;
   float cos_part = 1.0, sin_part = 0.0;  // (x + i y)^m
@@ -56,13 +55,25 @@ void shclip_evaluate_spherical_harmonics(int order, vec3 direction,
         current = next;
       }
       if (m == 0) {
-        values[shclip_spherical_harmonic_index(l, 0)] = current;
+        sums[shclip_spherical_harmonic_index(l, 0)] += weight * current;
       } else {
-        values[shclip_spherical_harmonic_index(l, m)] = SHCLIP_SQRT2 * current * cos_part;
-        values[shclip_spherical_harmonic_index(l, -m)] = SHCLIP_SQRT2 * current * sin_part;
+        float cosine_value = SHCLIP_SQRT2 * current * cos_part, sine_value = SHCLIP_SQRT2 * current * sin_part;
+        sums[shclip_spherical_harmonic_index(l, m)] += weight * cosine_value;
+        sums[shclip_spherical_harmonic_index(l, -m)] += weight * sine_value;
       }
     }
   }
+}
+#endif
+
+// Writes the order^2 basis functions at `direction` to values[0 .. order^2 - 1] and 0 to the
+// rest (all zeros for an order outside 1..SHCLIP_MAX_ORDER): the sums above from zero, weight 1.
+#ifndef SHCLIP_EVALUATE_SPHERICAL_HARMONICS
+#define SHCLIP_EVALUATE_SPHERICAL_HARMONICS
+void shclip_evaluate_spherical_harmonics(int order, vec3 direction,
+                                         out float values[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  for (int i = 0; i < SHCLIP_MAX_COEFFICIENT_COUNT; ++i) values[i] = 0.0;
+  shclip_add_weighted_spherical_harmonics(order, direction, 1.0, values);
 }
 #endif
 

@@ -156,11 +156,12 @@ std::string gl_integrate_queries_fragment_source(IntegrationMethod method, Shade
 bool is_cpu_driver(const std::string& device_description);
 // The GLSL defines a driver needs, after the library's own: for a CPU driver, a loop budget for the
 // small-polygon rule (SHCLIP_SMALL_POLYGON_LOOP_BUDGET, glsl/shclip/small_polygon_cubature.glsl) of
-// a quarter of the driver's 65535 loop iterations per shader invocation, shared by the
+// half the driver's 65535 loop iterations per shader invocation (the rest for the boundary
+// formulas and the other code of the group's invocations), shared by the
 // `integrations_per_invocation` polygon integrations one invocation makes (>= 1); nothing for
 // other drivers.
 std::string driver_defines(const std::string& device_description, int integrations_per_invocation = 1);
-// That budget: 65535 / (4 x integrations_per_invocation).
+// That budget: 65535 / (2 x integrations_per_invocation).
 int cpu_driver_loop_budget(int integrations_per_invocation);
 // The same with `defines` (full "#define ..." lines) inserted after the #version line of `source`.
 std::string insert_after_version(const std::string& source, const std::string& defines);

@@ -86,7 +86,7 @@ bool is_cpu_driver(const std::string& device_description) {
 int cpu_driver_loop_budget(int integrations_per_invocation) {
   // gallivm's LP_MAX_TGSI_LOOP_ITERATIONS: one counter for every loop of the shader.
   constexpr int kCpuDriverLoopIterations = 65535;
-  return kCpuDriverLoopIterations / (4 * std::max(1, integrations_per_invocation));
+  return kCpuDriverLoopIterations / (2 * std::max(1, integrations_per_invocation));
 }
 
 std::string driver_defines(const std::string& device_description, int integrations_per_invocation) {
