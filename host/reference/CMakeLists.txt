@@ -10,7 +10,7 @@ shclip_add_host_library(shclip_host_reference
   polygon_light_integral.cpp emitter_visibility.cpp parallel_rows.cpp reference_renderer.cpp render_progress.cpp
   render_size.cpp)
 add_library(shclip::host_reference ALIAS shclip_host_reference)
-target_link_libraries(shclip_host_reference PUBLIC shclip_host_raycast shclip_host_image)
+target_link_libraries(shclip_host_reference PUBLIC shclip_host_raycast shclip_host_image shclip_host_features)
 
 add_executable(shclip-render-reference render_reference_main.cpp)
 target_compile_options(shclip-render-reference PRIVATE -Wall -Wextra -Wpedantic)

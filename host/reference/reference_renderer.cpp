@@ -10,6 +10,7 @@
 #include "camera_rays.h"
 #include "emitter_visibility.h"
 #include "parallel_rows.h"
+#include "render_plan.h"
 #include "shclip/errors.h"
 
 namespace shclip::host {
@@ -75,6 +76,8 @@ double largest_channel(const RgbImage& image, std::size_t pixel) {
 }  // namespace
 
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options) {
+  // An effect this renderer cannot draw yet is an error, never ignored (render_plan.h).
+  make_deferred_renderer_plan(derive_scene_features(scene), "the CPU reference renderer");
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
 

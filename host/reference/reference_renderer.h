@@ -55,7 +55,9 @@ struct ReferenceRender {
 
 // Shades a G-buffer of the scene (render_gbuffer of the same scene and size). Throws InvalidInput
 // for a material that a pixel uses and the reference cannot integrate (roughness 0, see
-// reference_brdf_material), or a G-buffer whose arrays do not match its size or the scene.
+// reference_brdf_material), or a G-buffer whose arrays do not match its size or the scene, and
+// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (emitters,
+// portals, a medium); shadows are not drawn (the image is unshadowed by definition).
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options = {});
 // The same, ray casting the G-buffer first (with options.thread_count threads).
 ReferenceRender render_reference(const Scene& scene, int width, int height, const ReferenceRenderOptions& options = {});

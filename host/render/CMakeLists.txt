@@ -41,10 +41,12 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/full_screen_triangl
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRenderLightingFragmentSource render_shader_sources)
 
 shclip_add_host_library(shclip_host_render
-  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp gl_deferred_renderer.cpp error_heat_map.cpp
+  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp lighting_shader_variant.cpp gl_deferred_renderer.cpp
+  error_heat_map.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
-target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh)
+target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh
+                      shclip_host_features)
 target_compile_definitions(shclip_host_render PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(shclip-render render_main.cpp)
@@ -54,7 +56,13 @@ target_link_libraries(shclip-render PRIVATE shclip_host_render)
 # Tests. The CPU-only ones through the host helper (label unit); the OpenGL ones (label render:
 # shader compiles on llvmpipe, a CPU reference at 64x36) the same way with their own label and a
 # longer timeout. They FAIL, never skip, when no OpenGL context can be created.
-shclip_add_host_unit_tests(shclip_host_render light_polygon_triangulation_test error_heat_map_test)
+shclip_add_host_unit_tests(shclip_host_render light_polygon_triangulation_test error_heat_map_test
+                           lighting_shader_variant_test)
+if(TARGET lighting_shader_variant_test)
+  # Preprocesses the generated source (glslangValidator -E) to see which code is compiled in.
+  target_compile_definitions(lighting_shader_variant_test PRIVATE
+                             SHCLIP_GLSLANG_VALIDATOR="${SHCLIP_GPU_GLSLANG_VALIDATOR}")
+endif()
 if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -106,18 +114,22 @@ function(shclip_compile_vulkan_shader name source)
       PARENT_SCOPE)
 endfunction()
 set(render_shader_directory ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+# The scene features the Vulkan lighting modules are compiled with: the render plan of every
+# scene the deferred renderers draw (host/features/render_plan.h: polygon-lights; diffuse and
+# glossy have no define). VulkanDeferredRenderer rejects a plan with other defines.
+set(vulkan_render_features SHCLIP_FEATURE_POLYGON_LIGHTS)
 shclip_compile_vulkan_shader(gbuffer.vert ${render_shader_directory}/gbuffer.vert)
 shclip_compile_vulkan_shader(gbuffer.frag ${render_shader_directory}/gbuffer.frag)
 shclip_compile_vulkan_shader(full_screen_triangle.vert ${render_shader_directory}/full_screen_triangle.vert)
-shclip_compile_vulkan_shader(lighting.ltc ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_LTC)
-shclip_compile_vulkan_shader(lighting.arvo ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_ARVO)
-shclip_compile_vulkan_shader(lighting.mc ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_MC)
+shclip_compile_vulkan_shader(lighting.ltc ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_LTC ${vulkan_render_features})
+shclip_compile_vulkan_shader(lighting.arvo ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_ARVO ${vulkan_render_features})
+shclip_compile_vulkan_shader(lighting.mc ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_MC ${vulkan_render_features})
 foreach(order RANGE 1 16)  # kMinimumShOrder..kMaximumShOrder (gl_deferred_renderer.h)
   shclip_compile_vulkan_shader(lighting.sh.${order} ${render_shader_directory}/lighting.frag SHCLIP_RENDER_METHOD_SH
-                               SHCLIP_MAX_ORDER=${order} SHCLIP_INTEGRATOR_ZHF ${vulkan_render_brdf_sh_grid})
+                               SHCLIP_MAX_ORDER=${order} SHCLIP_INTEGRATOR_ZHF ${vulkan_render_brdf_sh_grid} ${vulkan_render_features})
   shclip_compile_vulkan_shader(lighting.sh-legendre.${order} ${render_shader_directory}/lighting.frag
                                SHCLIP_RENDER_METHOD_SH SHCLIP_MAX_ORDER=${order} SHCLIP_INTEGRATOR_LEGENDRE
-                               ${vulkan_render_brdf_sh_grid})
+                               ${vulkan_render_brdf_sh_grid} ${vulkan_render_features})
 endforeach()
 file(CONFIGURE OUTPUT ${render_generated}/vulkan_render_spirv_includes.inc CONTENT "${vulkan_render_spirv_includes}")
 file(CONFIGURE OUTPUT ${render_generated}/vulkan_render_spirv_table.inc CONTENT "${vulkan_render_spirv_table}")
@@ -126,7 +138,9 @@ shclip_add_host_library(shclip_host_render_vulkan vulkan_deferred_renderer.cpp v
                         ${vulkan_render_spirv_headers})
 target_include_directories(shclip_host_render_vulkan PRIVATE ${render_generated})
 target_link_libraries(shclip_host_render_vulkan PUBLIC shclip_host_render PRIVATE Vulkan::Vulkan)
-target_compile_definitions(shclip_host_render_vulkan PRIVATE ${vulkan_render_brdf_sh_grid})
+string(REPLACE ";" " " vulkan_render_features_text "${vulkan_render_features}")
+target_compile_definitions(shclip_host_render_vulkan PRIVATE ${vulkan_render_brdf_sh_grid}
+                           SHCLIP_VULKAN_RENDER_FEATURE_DEFINES="${vulkan_render_features_text}")
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
 set_source_files_properties(vulkan_deferred_renderer.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_link_libraries(shclip-render PRIVATE shclip_host_render_vulkan)

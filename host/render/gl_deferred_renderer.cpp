@@ -11,6 +11,7 @@
 
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
+#include "lighting_shader_variant.h"
 #include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
@@ -20,7 +21,6 @@ namespace shclip::gpu {
 extern const char kRenderGbufferVertexSource[];
 extern const char kRenderGbufferFragmentSource[];
 extern const char kRenderFullScreenTriangleSource[];
-extern const char kRenderLightingFragmentSource[];
 }  // namespace shclip::gpu
 
 namespace shclip::host {
@@ -67,6 +67,9 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   if (width <= 0 || height <= 0)
     throw InvalidInput("render size " + std::to_string(width) + " x " + std::to_string(height) +
                        " (both must be positive)");
+  // The effects the scene calls for: the lighting shader's feature #defines; an effect not drawn
+  // yet is an error before any GL work (host/features/render_plan.h).
+  plan_ = make_deferred_renderer_plan(derive_scene_features(scene), "the OpenGL deferred renderer");
   std::string error;
   context_ = gpu::GlContext::create(error);
   if (!context_) throw std::runtime_error("no OpenGL 4.5 context: " + error);
@@ -213,23 +216,11 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
   if (!shading_method_uses_order(method)) order = 0;  // one variant, whatever the order
   const auto key = std::make_pair(method, order);
   if (const auto found = lighting_programs_.find(key); found != lighting_programs_.end()) return found->second;
-  std::string defines;
-  switch (method) {
-    case ShadingMethod::sh:
-    case ShadingMethod::sh_legendre:
-      defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" +
-                (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
-                brdf_sh_defines_;
-      break;
-    case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
-    case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
-    case ShadingMethod::mc: defines = "#define SHCLIP_RENDER_METHOD_MC\n"; break;
-  }
   const auto start = std::chrono::steady_clock::now();
   std::string error;
   const unsigned program = context_->build_program(
       {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
-       {GL_FRAGMENT_SHADER, gpu::insert_after_version(gpu::kRenderLightingFragmentSource, defines)}},
+       {GL_FRAGMENT_SHADER, lighting_shader_source(method, order, brdf_sh_defines_, plan_)}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +

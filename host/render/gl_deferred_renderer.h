@@ -16,8 +16,9 @@
 // lighting shader reading the previous mean from a second RGBA32F target (ping-pong), so a render
 // of K frames returns the K-frame mean without a readback per frame.
 //
-// Each (method, order) is a compile-time variant of the lighting shader (#defines), compiled on
-// first use and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
+// Each (method, order) is a compile-time variant of the lighting shader (#defines, with the
+// scene's feature #defines from its render plan: lighting_shader_variant.h), compiled on first use
+// and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
 // Times come from GL timer queries (GL_TIME_ELAPSED around the lighting pass, GL_TIMESTAMP
 // counters around the whole frame) and from the CPU clock around each frame (glFinish included).
 #pragma once
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "gl_context.h"
+#include "render_plan.h"
 #include "rgb_image.h"
 #include "scene.h"
 #include "shading_method.h"
@@ -74,7 +76,8 @@ class GlDeferredRenderer {
  public:
   // A renderer of the scene at width x height. Throws std::runtime_error with the EGL or OpenGL
   // error when no context can be created (no fallback), InvalidInput for a bad size or a light
-  // that cannot be triangulated, and the table loaders' errors for a missing table file.
+  // that cannot be triangulated, NotImplementedYet (render_plan.h) for a scene that marks an effect
+  // it cannot draw yet, and the table loaders' errors for a missing table file.
   GlDeferredRenderer(const Scene& scene, int width, int height, const GlDeferredRendererOptions& options = {});
   ~GlDeferredRenderer();
   GlDeferredRenderer(const GlDeferredRenderer&) = delete;
@@ -130,6 +133,7 @@ class GlDeferredRenderer {
   unsigned empty_vertex_array_ = 0;
   unsigned queries_[3] = {0, 0, 0};  // frame start, frame end (timestamps), lighting (elapsed)
   std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
+  RenderPlan plan_;              // the scene's features: the lighting shader's feature #defines
   std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
   int brdf_sh_order_ = 0;
 };

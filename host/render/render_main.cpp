@@ -16,6 +16,7 @@
 #include "image_comparison.h"
 #include "image_files.h"
 #include "reference_renderer.h"
+#include "render_plan.h"
 #include "render_progress.h"
 #include "render_size.h"
 #include "shading_method.h"
@@ -27,7 +28,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
     "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
-    "                     [--diff-of METHOD] [--threads N] [--quiet]\n";
+    "                     [--diff-of METHOD] [--threads N] [--quiet]\n"
+    "       shclip-render --features SCENE.gltf\n";
 
 constexpr const char* kHelp =
     "\n"
@@ -66,6 +68,10 @@ constexpr const char* kHelp =
     "black (0) to pale yellow (the scale: the image's largest error), with a colour bar and its scale\n"
     "drawn below the map; the scale is printed too.\n"
     "\n"
+    "--features SCENE prints the effects the scene calls for, one per line, from this list in this\n"
+    "order (host/features/README.md): polygon-lights, emitters, portals, medium, shadows, diffuse,\n"
+    "glossy; nothing for an absent one.\n"
+    "\n"
     "Prints the device, the time per frame (median over --frames: CPU clock with glFinish, and the GL\n"
     "timer queries of the frame and of the lighting pass). Exit code 0 on success, 1 when the scene\n"
     "cannot be loaded or rendered or a file cannot be read or written, 2 for bad usage (including an\n"
@@ -74,6 +80,20 @@ constexpr const char* kHelp =
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "shclip-render: %s\n%s", message.c_str(), kUsage);
   return 2;
+}
+
+// shclip-render --features SCENE: the scene's feature set, one name per line.
+int print_scene_features(int argc, char** argv) {
+  if (argc != 3) return usage_error("--features takes exactly one scene and no other option");
+  try {
+    const shclip::host::LoadedScene loaded = shclip::host::load_gltf_scene(argv[2]);
+    for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    std::printf("%s", shclip::host::scene_feature_lines(shclip::host::derive_scene_features(loaded.scene)).c_str());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "shclip-render: error: %s\n", error.what());
+    return 1;
+  }
+  return 0;
 }
 
 struct Arguments {
@@ -204,6 +224,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--features") return i == 1 ? print_scene_features(argc, argv)
+                                                            : usage_error("--features must come first");
   Arguments arguments;
   if (const std::string problem = parse_arguments(argc, argv, arguments); !problem.empty()) return usage_error(problem);
   RenderSize size;
@@ -217,6 +240,9 @@ int main(int argc, char** argv) {
     const LoadedScene loaded = load_gltf_scene(arguments.scene);
     for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     const Scene& scene = loaded.scene;
+    if (derive_scene_features(scene).has(SceneFeature::shadows))
+      std::fprintf(stderr, "warning: %s: an occluder can shadow a lit receiver; this renderer draws the scene "
+                           "unshadowed (host/features/render_plan.h)\n", arguments.scene.c_str());
     std::printf("%s: %zu triangles, %zu materials, %zu lights; %d x %d\n", arguments.scene.c_str(),
                 scene.triangle_count(), scene.materials.size(), scene.lights.size(), size.width, size.height);
     std::optional<RgbImage> reference;

@@ -171,5 +171,61 @@ TEST_F(RenderTool, VulkanBackendRendersAnExr) {
   EXPECT_EQ(image.height, 9);
 }
 
+// --features SCENE: the scene's features, one per line, nothing else on stdout.
+TEST_F(RenderTool, FeaturesPrintsTheScenesFeaturesOnePerLine) {
+  const std::string scenes = SHCLIP_SCENES_DIRECTORY;
+  const ToolRun diffuse = run("--features '" + scenes + "/diffuse_quad.gltf'");
+  EXPECT_EQ(diffuse.exit_code, 0) << diffuse.err;
+  EXPECT_EQ(diffuse.out, "polygon-lights\ndiffuse\n");
+  EXPECT_EQ(diffuse.err, "");
+  const ToolRun room = run("--features '" + kScene + "'");
+  EXPECT_EQ(room.exit_code, 0) << room.err;
+  EXPECT_EQ(room.out, "polygon-lights\nshadows\ndiffuse\nglossy\n");
+  const ToolRun help = run("--help");
+  EXPECT_NE(help.out.find("--features SCENE"), std::string::npos);
+}
+
+TEST_F(RenderTool, FeaturesUsageAndSceneErrors) {
+  const ToolRun missing = run("--features '" + path("no_such_scene.gltf") + "'");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("no_such_scene.gltf: no such file"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.out, "");
+  for (const std::string arguments : {std::string("--features"), "--features '" + kScene + "' --size 4x4",
+                                      "'" + kScene + "' --features"}) {
+    const ToolRun bad = run(arguments);
+    EXPECT_EQ(bad.exit_code, 2) << arguments;
+    EXPECT_NE(bad.err.find("--features"), std::string::npos) << arguments << ": " << bad.err;
+  }
+}
+
+// A scene that marks an effect no renderer draws yet (a light with an emission profile) is
+// rejected by every method with "not implemented yet", never rendered without the effect. A
+// shadowing scene is rendered unshadowed with a warning saying so.
+TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
+  std::string text = file_text(std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf");
+  const std::string radiance = "\"radiance\": [";
+  ASSERT_NE(text.find(radiance), std::string::npos);
+  text.replace(text.find(radiance), radiance.size(), "\"emission\": {\"zonal\": [1.0, 0.5]}, " + radiance);
+  std::ofstream(path("emitter.gltf")) << text;
+  const ToolRun features = run("--features '" + path("emitter.gltf") + "'");
+  EXPECT_EQ(features.out, "emitters\ndiffuse\n") << features.err;
+  for (const char* method : {"ltc", "reference"}) {
+    const ToolRun rejected =
+        run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
+    EXPECT_EQ(rejected.exit_code, 1) << method;
+    EXPECT_NE(rejected.err.find("the scene calls for emitters: not implemented yet"), std::string::npos)
+        << method << ": " << rejected.err;
+    EXPECT_FALSE(fs::exists(path("x.exr")));
+  }
+  const ToolRun vulkan =
+      run("'" + path("emitter.gltf") + "' --size 8x4 --backend vulkan --method ltc --out '" + path("x.exr") + "'");
+  EXPECT_EQ(vulkan.exit_code, 1);
+  EXPECT_NE(vulkan.err.find("not implemented yet in the Vulkan deferred renderer"), std::string::npos) << vulkan.err;
+
+  const ToolRun shadowed = run("'" + kScene + "' --size 8x4 --method ltc --frames 1 --out '" + path("room.exr") + "'");
+  EXPECT_EQ(shadowed.exit_code, 0) << shadowed.err;
+  EXPECT_NE(shadowed.err.find("draws the scene unshadowed"), std::string::npos) << shadowed.err;
+}
+
 }  // namespace
 }  // namespace shclip::host

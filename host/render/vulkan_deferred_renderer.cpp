@@ -17,6 +17,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "brdf_sh_table.h"
+#include "render_plan.h"
 #include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
@@ -750,6 +751,17 @@ VulkanDeferredRenderer::VulkanDeferredRenderer(const Scene& scene, int width, in
                        std::to_string(grid.view_count) + ", order " + std::to_string(brdf_table.order()) +
                        ") differs from the one the Vulkan SPIR-V was compiled for (host/render/CMakeLists.txt: "
                        "vulkan_render_brdf_sh_grid)");
+
+  // The effects the scene calls for (host/features/render_plan.h): an effect not drawn yet is an
+  // error; the SPIR-V was compiled with SHCLIP_VULKAN_RENDER_FEATURE_DEFINES (CMakeLists.txt), which
+  // must hold every define of the plan. (A scene without polygon lights uses the same modules: their
+  // light loop then runs zero times.)
+  const RenderPlan plan = make_deferred_renderer_plan(derive_scene_features(scene), "the Vulkan deferred renderer");
+  const std::string compiled_features = std::string(" ") + SHCLIP_VULKAN_RENDER_FEATURE_DEFINES + " ";
+  for (const std::string& define : plan.shader_defines)
+    if (compiled_features.find(" " + define + " ") == std::string::npos)
+      throw NotImplementedYet("the Vulkan SPIR-V was not compiled with " + define +
+                              " (host/render/CMakeLists.txt: vulkan_render_features)");
 
   implementation_ = std::make_unique<Implementation>(scene, width, height);
   Implementation& vk = *implementation_;

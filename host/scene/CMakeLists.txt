@@ -9,11 +9,11 @@ endif()
 
 # Debian's tinygltf is a shared library with the implementation compiled in: never define
 # TINYGLTF_IMPLEMENTATION here.
-shclip_add_host_library(shclip_host_scene material.cpp polygon_light.cpp camera.cpp scene.cpp gltf_scene_loader.cpp)
+shclip_add_host_library(shclip_host_scene material.cpp polygon_light.cpp scene_effects.cpp camera.cpp scene.cpp gltf_scene_loader.cpp)
 add_library(shclip::host_scene ALIAS shclip_host_scene)
 target_link_libraries(shclip_host_scene PUBLIC shclip glm::glm PRIVATE TinyGLTF::TinyGLTF)
 
-shclip_add_host_unit_tests(shclip_host_scene material_test polygon_light_test camera_test)
+shclip_add_host_unit_tests(shclip_host_scene material_test polygon_light_test scene_effects_test camera_test)
 # The loader test writes its malformed documents with nlohmann_json (tinygltf's own JSON library).
 if(SHCLIP_BUILD_TESTS)
   find_package(nlohmann_json 3 QUIET)

@@ -23,8 +23,10 @@ namespace shclip::host {
 namespace {
 
 // The extensions this loader understands; any other listed in extensionsRequired is an error.
-const std::set<std::string> kSupportedExtensions = {kPolygonLightExtension};
-const std::set<std::string> kPolygonLightKeys = {"vertices", "radiance", "twoSided"};
+const std::set<std::string> kSupportedExtensions = {kPolygonLightExtension, kPortalExtension, kMediumExtension};
+const std::set<std::string> kPolygonLightKeys = {"vertices", "radiance", "twoSided", "emission"};
+const std::set<std::string> kPortalKeys = {"vertices", "environment"};
+const std::set<std::string> kMediumKeys = {"extinction", "albedo", "phase"};
 constexpr const char* kPhongExponentExtra = "shclipPhongExponent";
 
 std::string indexed(const std::string& array_path, std::size_t index) {
@@ -58,11 +60,13 @@ struct AccessorData {
 
 class GltfSceneBuilder {
  public:
-  GltfSceneBuilder(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+  GltfSceneBuilder(const tinygltf::Model& model, std::string file, std::string base_directory)
+      : model_(model), file_(std::move(file)), base_directory_(std::move(base_directory)) {}
 
   LoadedScene build() {
     check_version();
     check_extension_lists();
+    read_medium();
     warn_about_unused_features();
     read_materials();
     const int scene_index = select_scene();
@@ -96,7 +100,9 @@ class GltfSceneBuilder {
   // Warns once per extension name about an extension this loader does not understand.
   void warn_about_extensions(const tinygltf::ExtensionMap& extensions, const std::string& path) {
     for (const auto& [name, value] : extensions) {
-      if (name == kPolygonLightExtension && path.rfind("nodes[", 0) == 0) continue;
+      const bool on_node = path.rfind("nodes[", 0) == 0;
+      if ((name == kPolygonLightExtension || name == kPortalExtension) && on_node) continue;
+      if (name == kMediumExtension && path.empty()) continue;
       if (warned_extensions_.insert(name).second) {
         warn((path.empty() ? "" : path + ".") + "extensions." + name, "unknown extension, ignored");
       }
@@ -115,8 +121,8 @@ class GltfSceneBuilder {
       const std::string& name = model_.extensionsRequired[i];
       if (!kSupportedExtensions.contains(name)) {
         fail(indexed("extensionsRequired", i),
-             "required extension \"" + name + "\" is not supported (this loader supports only " +
-                 kPolygonLightExtension + ")");
+             "required extension \"" + name + "\" is not supported (this loader supports " +
+                 kPolygonLightExtension + ", " + kPortalExtension + " and " + kMediumExtension + ")");
       }
     }
     for (std::size_t i = 0; i < model_.extensionsUsed.size(); ++i) {
@@ -264,6 +270,11 @@ class GltfSceneBuilder {
       add_light(light->second, node_to_world, node.name.empty() ? path : node.name,
                 path + ".extensions." + kPolygonLightExtension);
     }
+    const auto portal = node.extensions.find(kPortalExtension);
+    if (portal != node.extensions.end()) {
+      add_portal(portal->second, node_to_world, node.name.empty() ? path : node.name,
+                 path + ".extensions." + kPortalExtension);
+    }
     for (std::size_t i = 0; i < node.children.size(); ++i) {
       visit_node(node.children[i], node_to_world, indexed(path + ".children", i));
     }
@@ -297,16 +308,131 @@ class GltfSceneBuilder {
 
   // ---- Lights ----------------------------------------------------------------------------------
 
+  double read_number(const tinygltf::Value& value, const std::string& path) const {
+    if (!value.IsNumber()) fail(path, "must be a number");
+    const double number = value.GetNumberAsDouble();
+    if (!std::isfinite(number)) fail(path, "is not finite");
+    return number;
+  }
+
   glm::dvec3 read_number_triple(const tinygltf::Value& value, const std::string& path) const {
     if (!value.IsArray() || value.ArrayLen() != 3) fail(path, "must be an array of 3 numbers");
     glm::dvec3 result;
     for (int i = 0; i < 3; ++i) {
-      const tinygltf::Value& number = value.Get(i);
-      if (!number.IsNumber()) fail(indexed(path, static_cast<std::size_t>(i)), "must be a number");
-      result[i] = number.GetNumberAsDouble();
-      if (!std::isfinite(result[i])) fail(indexed(path, static_cast<std::size_t>(i)), "is not finite");
+      result[i] = read_number(value.Get(i), indexed(path, static_cast<std::size_t>(i)));
     }
     return result;
+  }
+
+  // The "vertices" of a light or portal in world space, the winding reversed under a mirroring
+  // transform.
+  std::vector<glm::dvec3> read_world_polygon(const tinygltf::Value& vertex_list, const glm::dmat4& node_to_world,
+                                             const std::string& vertices_path) const {
+    if (!vertex_list.IsArray()) fail(vertices_path, "must be an array of [x, y, z] points");
+    const std::size_t count = vertex_list.ArrayLen();
+    std::vector<glm::dvec3> vertices(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const glm::dvec3 local = read_number_triple(vertex_list.Get(static_cast<int>(i)), indexed(vertices_path, i));
+      vertices[i] = glm::dvec3(node_to_world * glm::dvec4(local, 1.0));
+    }
+    // glTF: a transform with a negative determinant turns the winding around, so the polygon's
+    // front stays the mirror image of its front (as for the faces of a mesh).
+    if (glm::determinant(glm::dmat3(node_to_world)) < 0.0) std::reverse(vertices.begin(), vertices.end());
+    return vertices;
+  }
+
+  // SHCLIP_polygon_light.emission: {"zonal": [a_0, a_1, ...]} (scene_effects.h).
+  std::vector<double> read_emission_profile(const tinygltf::Value& emission, const std::string& path,
+                                            bool two_sided) const {
+    if (!emission.IsObject()) fail(path, "must be an object such as {\"zonal\": [1.0, 0.5]}");
+    for (const std::string& key : emission.Keys())
+      if (key != "zonal") fail(path + "." + key, "unknown field (an emission profile has only \"zonal\")");
+    // (An empty object never gets here: tinygltf drops empty objects and arrays.)
+    if (two_sided) fail(path, "a two-sided light cannot have an emission profile (it is defined about the front normal)");
+    const tinygltf::Value& list = emission.Get("zonal");
+    const std::string list_path = path + ".zonal";
+    if (!list.IsArray()) fail(list_path, "must be an array of Legendre coefficients");
+    std::vector<double> coefficients(list.ArrayLen());
+    for (std::size_t l = 0; l < coefficients.size(); ++l)
+      coefficients[l] = read_number(list.Get(static_cast<int>(l)), indexed(list_path, l));
+    try {
+      check_zonal_emission_profile(coefficients);
+    } catch (const InvalidInput& error) {
+      fail(list_path, error.what());
+    }
+    return coefficients;
+  }
+
+  // ---- Portals and the medium ------------------------------------------------------------------
+
+  void add_portal(const tinygltf::Value& extension, const glm::dmat4& node_to_world, const std::string& name,
+                  const std::string& path) {
+    if (!extension.IsObject()) fail(path, "must be an object");
+    for (const std::string& key : extension.Keys())
+      if (!kPortalKeys.contains(key)) warn(path + "." + key, "unknown field, ignored");
+    if (!extension.Has("vertices")) fail(path, "has no \"vertices\"");
+    if (!extension.Has("environment")) fail(path, "has no \"environment\" (the environment map file)");
+    const std::string vertices_path = path + ".vertices";
+    std::vector<glm::dvec3> vertices = read_world_polygon(extension.Get("vertices"), node_to_world, vertices_path);
+    PolygonLight polygon;
+    try {  // a portal passes the checks of a light's polygon (polygon_light.h)
+      polygon = make_polygon_light(name, std::move(vertices), glm::dvec3(0.0), false);
+    } catch (const InvalidInput& error) {
+      fail(vertices_path, std::string("portal: ") + error.what());
+    }
+    const tinygltf::Value& environment = extension.Get("environment");
+    const std::string environment_path = path + ".environment";
+    if (!environment.IsString() || environment.Get<std::string>().empty())
+      fail(environment_path, "must be the name of an EXR or HDR file");
+    const std::filesystem::path file = std::filesystem::path(base_directory_) / environment.Get<std::string>();
+    const std::string extension_name = file.extension().string();
+    if (extension_name != ".exr" && extension_name != ".hdr")
+      fail(environment_path, "\"" + environment.Get<std::string>() + "\" is not an .exr or .hdr file");
+    std::error_code status_error;
+    if (!std::filesystem::is_regular_file(file, status_error))
+      fail(environment_path, "no such file: " + file.string());
+    scene_.portals.push_back(PolygonPortal{name, polygon.vertices, polygon.front_normal, file.string()});
+  }
+
+  // The file-level SHCLIP_medium: {"extinction": s, "albedo": [r, g, b], "phase": {"type": ..., "g"|"k": x}}.
+  void read_medium() {
+    const auto found = model_.extensions.find(kMediumExtension);
+    if (found == model_.extensions.end()) return;
+    const tinygltf::Value& medium = found->second;
+    const std::string path = std::string("extensions.") + kMediumExtension;
+    if (!medium.IsObject()) fail(path, "must be an object");
+    for (const std::string& key : medium.Keys())
+      if (!kMediumKeys.contains(key)) warn(path + "." + key, "unknown field, ignored");
+    for (const char* key : {"extinction", "albedo", "phase"})
+      if (!medium.Has(key)) fail(path, std::string("has no \"") + key + "\"");
+    const double extinction = read_number(medium.Get("extinction"), path + ".extinction");
+    const glm::dvec3 albedo = read_number_triple(medium.Get("albedo"), path + ".albedo");
+    const tinygltf::Value& phase = medium.Get("phase");
+    const std::string phase_path = path + ".phase";
+    if (!phase.IsObject() || !phase.Has("type") || !phase.Get("type").IsString())
+      fail(phase_path, "must be an object with a \"type\" (isotropic, henyey-greenstein, schlick)");
+    PhaseFunctionKind kind;
+    try {
+      kind = parse_phase_function_kind(phase.Get("type").Get<std::string>());
+    } catch (const InvalidInput& error) {
+      fail(phase_path + ".type", error.what());
+    }
+    const char* parameter_name = kind == PhaseFunctionKind::henyey_greenstein ? "g"
+                                 : kind == PhaseFunctionKind::schlick          ? "k"
+                                                                               : nullptr;
+    for (const std::string& key : phase.Keys())
+      if (key != "type" && (!parameter_name || key != parameter_name))
+        fail(phase_path + "." + key, "unknown field for the \"" + phase.Get("type").Get<std::string>() + "\" phase function");
+    double parameter = 0.0;
+    if (parameter_name) {
+      if (!phase.Has(parameter_name)) fail(phase_path, std::string("has no \"") + parameter_name + "\"");
+      parameter = read_number(phase.Get(parameter_name), phase_path + "." + parameter_name);
+    }
+    try {
+      scene_.medium = make_homogeneous_medium(extinction, albedo, kind, parameter);
+    } catch (const InvalidInput& error) {
+      fail(path, error.what());
+    }
   }
 
   void add_light(const tinygltf::Value& extension, const glm::dmat4& node_to_world, const std::string& name,
@@ -323,18 +449,8 @@ class GltfSceneBuilder {
     }
     if (!extension.Has("vertices")) fail(path, "has no \"vertices\"");
     if (!extension.Has("radiance")) fail(path, "has no \"radiance\"");
-    const tinygltf::Value& vertex_list = extension.Get("vertices");
     const std::string vertices_path = path + ".vertices";
-    if (!vertex_list.IsArray()) fail(vertices_path, "must be an array of [x, y, z] points");
-    const std::size_t count = vertex_list.ArrayLen();
-    std::vector<glm::dvec3> vertices(count);
-    for (std::size_t i = 0; i < count; ++i) {
-      const glm::dvec3 local = read_number_triple(vertex_list.Get(static_cast<int>(i)), indexed(vertices_path, i));
-      vertices[i] = glm::dvec3(node_to_world * glm::dvec4(local, 1.0));
-    }
-    // glTF: a transform with a negative determinant turns the winding around, so the light's
-    // front stays the mirror image of its front (as for the faces of a mesh).
-    if (glm::determinant(glm::dmat3(node_to_world)) < 0.0) std::reverse(vertices.begin(), vertices.end());
+    std::vector<glm::dvec3> vertices = read_world_polygon(extension.Get("vertices"), node_to_world, vertices_path);
     const std::string radiance_path = path + ".radiance";
     const glm::dvec3 radiance = read_number_triple(extension.Get("radiance"), radiance_path);
     if (radiance.x < 0.0 || radiance.y < 0.0 || radiance.z < 0.0) fail(radiance_path, "must be >= 0 in every channel");
@@ -344,8 +460,11 @@ class GltfSceneBuilder {
       if (!value.IsBool()) fail(path + ".twoSided", "must be true or false");
       two_sided = value.Get<bool>();
     }
+    std::vector<double> emission_profile;
+    if (extension.Has("emission")) emission_profile = read_emission_profile(extension.Get("emission"), path + ".emission", two_sided);
     try {
       scene_.lights.push_back(make_polygon_light(name, std::move(vertices), radiance, two_sided));
+      scene_.lights.back().emission_profile = std::move(emission_profile);
     } catch (const InvalidInput& error) {
       const bool rotated_or_scaled = glm::dmat3(node_to_world) != glm::dmat3(1.0);
       fail(vertices_path, std::string(error.what()) + (rotated_or_scaled ? " (in world space, after the node's transform)" : ""));
@@ -533,6 +652,7 @@ class GltfSceneBuilder {
 
   const tinygltf::Model& model_;
   std::string file_;
+  std::string base_directory_;
   Scene scene_;
   std::vector<std::string> warnings_;
   std::set<std::string> warned_extensions_;
@@ -574,7 +694,7 @@ LoadedScene load_gltf_scene_from_memory(const std::string& bytes, const std::str
     for (const std::string& line : split_lines(error)) problem += "; " + line;
     throw SceneError(name, "", problem);
   }
-  LoadedScene loaded = GltfSceneBuilder(model, name).build();
+  LoadedScene loaded = GltfSceneBuilder(model, name, base_directory).build();
   std::vector<std::string> parser_warnings;
   for (const std::string& line : split_lines(warning)) parser_warnings.push_back(name + ": " + line);
   loaded.warnings.insert(loaded.warnings.begin(), parser_warnings.begin(), parser_warnings.end());

@@ -20,6 +20,10 @@ namespace shclip::host {
 
 // The glTF extension that marks polygon lights (host/scene/README.md).
 inline constexpr const char* kPolygonLightExtension = "SHCLIP_polygon_light";
+// The node extension that marks portals and the file-level one that fills the scene with a
+// homogeneous medium (host/scene/README.md, scene_effects.h).
+inline constexpr const char* kPortalExtension = "SHCLIP_portal";
+inline constexpr const char* kMediumExtension = "SHCLIP_medium";
 
 struct LoadedScene {
   Scene scene;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -504,6 +506,171 @@ TEST(GltfSceneLoader, GlossyPlane) {
   for (const dvec3& v : light.vertices) EXPECT_GT(v.y, 0.0);
   EXPECT_LT(light.front_normal.y, 0.0);
   EXPECT_GT(glm::dot(light.front_normal, scene.camera.position() - light.centroid), 0.0);
+}
+
+// ---- Effects: emission profiles, portals, the medium (scene_effects.h) ---------------------------
+
+const std::string kEmissionPath = kLightPath + ".emission";
+const std::string kPortalPath = "nodes[3].extensions.SHCLIP_portal";
+const std::string kMediumPath = "extensions.SHCLIP_medium";
+
+// An (empty) environment map file for portals, removed at the end of the test.
+class EnvironmentFile {
+ public:
+  explicit EnvironmentFile(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / ("shclip_loader_test_" + std::to_string(::getpid()) + "_" + name)) {
+    std::ofstream(path_) << "not read by the loader";
+  }
+  ~EnvironmentFile() { std::filesystem::remove(path_); }
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The valid document with a portal (a 1 m square window in the plane z = -2, facing +z) at node 3.
+json document_with_portal(const std::string& environment) {
+  json document = valid_document();
+  document["extensionsUsed"].push_back("SHCLIP_portal");
+  document["nodes"].push_back(
+      {{"name", "window"},
+       {"extensions",
+        {{"SHCLIP_portal",
+          {{"vertices", {{-0.5, 0.5, -2.0}, {0.5, 0.5, -2.0}, {0.5, 1.5, -2.0}, {-0.5, 1.5, -2.0}}},
+           {"environment", environment}}}}}});
+  document["scenes"][0]["nodes"].push_back(3);
+  return document;
+}
+
+json medium_extension() {
+  return {{"extinction", 0.2}, {"albedo", {0.9, 0.8, 0.7}}, {"phase", {{"type", "henyey-greenstein"}, {"g", 0.5}}}};
+}
+
+TEST(GltfSceneLoader, ReadsAZonalEmissionProfile) {
+  json document = valid_document();
+  light_of(document)["emission"] = {{"zonal", {1.0, 0.8, 0.2}}};
+  const LoadedScene loaded = load(document);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  EXPECT_EQ(loaded.scene.lights.at(0).emission_profile, (std::vector<double>{1.0, 0.8, 0.2}));
+  EXPECT_TRUE(load(valid_document()).scene.lights.at(0).emission_profile.empty());
+}
+
+// (tinygltf drops extension values that are not objects, and empty objects and arrays, before
+// the loader sees them: "emission": {} or "zonal": [] read as absent. host/scene/README.md.)
+TEST(GltfSceneLoader, RejectsMalformedEmissionProfiles) {
+  expect_rejected([](json& d) { light_of(d)["emission"] = {1.0, 0.5}; }, kEmissionPath, "must be an object");
+  expect_rejected([](json& d) { light_of(d)["emission"] = {{"zonal", {1.0}}, {"sh", {1.0}}}; }, kEmissionPath + ".sh",
+                  "unknown field");
+  expect_rejected([](json& d) { light_of(d)["emission"] = {{"zonal", 1.0}}; }, kEmissionPath + ".zonal",
+                  "must be an array");
+  expect_rejected([](json& d) { light_of(d)["emission"] = {{"zonal", {1.0, "x"}}}; }, kEmissionPath + ".zonal[1]",
+                  "must be a number");
+  expect_rejected([](json& d) { light_of(d)["emission"] = {{"zonal", std::vector<double>(17, 0.1)}}; },
+                  kEmissionPath + ".zonal", "1 to 16");
+  expect_rejected([](json& d) { light_of(d)["emission"] = {{"zonal", {0.2, -1.0}}}; }, kEmissionPath + ".zonal",
+                  "negative");
+  expect_rejected(
+      [](json& d) {
+        light_of(d)["emission"] = {{"zonal", {1.0, 0.5}}};
+        light_of(d)["twoSided"] = true;
+      },
+      kEmissionPath, "two-sided");
+}
+
+TEST(GltfSceneLoader, ReadsAPortalWithItsEnvironmentFile) {
+  const EnvironmentFile environment("sky.exr");
+  json document = document_with_portal(environment.path());
+  document["extensionsRequired"] = {"SHCLIP_portal"};
+  const LoadedScene loaded = load(document);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  ASSERT_EQ(loaded.scene.portals.size(), 1u);
+  const PolygonPortal& portal = loaded.scene.portals[0];
+  EXPECT_EQ(portal.name, "window");
+  EXPECT_EQ(portal.environment_path, environment.path());
+  EXPECT_EQ(portal.vertices.size(), 4u);
+  EXPECT_NEAR(portal.front_normal.z, 1.0, 1e-15);  // counter-clockwise seen from +z
+  EXPECT_EQ(loaded.scene.lights.size(), 1u);       // a portal is not a light
+}
+
+TEST(GltfSceneLoader, RejectsMalformedPortals) {
+  const EnvironmentFile environment("sky.hdr");
+  const auto expect_portal_rejected = [&](const std::function<void(json&)>& break_it, const std::string& json_path,
+                                          const std::string& message_part) {
+    json document = document_with_portal(environment.path());
+    break_it(document["nodes"][3]["extensions"]["SHCLIP_portal"]);
+    const Rejection rejected = rejection_of(document.dump());
+    EXPECT_EQ(rejected.json_path, json_path);
+    EXPECT_TRUE(contains(rejected.message, message_part)) << rejected.message;
+  };
+  expect_portal_rejected([](json& p) { p.erase("vertices"); }, kPortalPath, "has no \"vertices\"");
+  expect_portal_rejected([](json& p) { p.erase("environment"); }, kPortalPath, "has no \"environment\"");
+  expect_portal_rejected([](json& p) { p["vertices"] = {{0, 0, 0}, {1, 0, 0}}; }, kPortalPath + ".vertices",
+                         "portal: 2 vertices");
+  expect_portal_rejected([](json& p) { p["vertices"][2] = {0.5, 1.5, -1.0}; }, kPortalPath + ".vertices", "not planar");
+  expect_portal_rejected([](json& p) { p["environment"] = 3; }, kPortalPath + ".environment", "EXR or HDR");
+  expect_portal_rejected([](json& p) { p["environment"] = ""; }, kPortalPath + ".environment", "EXR or HDR");
+  expect_portal_rejected([](json& p) { p["environment"] = "sky.png"; }, kPortalPath + ".environment",
+                         "not an .exr or .hdr file");
+  expect_portal_rejected([&](json& p) { p["environment"] = environment.path() + ".missing.exr"; },
+                         kPortalPath + ".environment", "no such file");
+}
+
+TEST(GltfSceneLoader, ReadsTheMedium) {
+  json document = valid_document();
+  document["extensionsUsed"].push_back("SHCLIP_medium");
+  document["extensions"]["SHCLIP_medium"] = medium_extension();
+  const LoadedScene loaded = load(document);
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  ASSERT_TRUE(loaded.scene.medium.has_value());
+  EXPECT_EQ(loaded.scene.medium->extinction, 0.2);
+  EXPECT_EQ(loaded.scene.medium->albedo, dvec3(0.9, 0.8, 0.7));
+  EXPECT_EQ(loaded.scene.medium->phase, PhaseFunctionKind::henyey_greenstein);
+  EXPECT_EQ(loaded.scene.medium->phase_parameter, 0.5);
+  EXPECT_FALSE(load(valid_document()).scene.medium.has_value());
+}
+
+TEST(GltfSceneLoader, RejectsMalformedMedia) {
+  const auto expect_medium_rejected = [](const std::function<void(json&)>& break_it, const std::string& json_path,
+                                         const std::string& message_part) {
+    expect_rejected(
+        [&](json& d) {
+          d["extensions"]["SHCLIP_medium"] = medium_extension();
+          break_it(d["extensions"]["SHCLIP_medium"]);
+        },
+        json_path, message_part);
+  };
+  expect_medium_rejected([](json& m) { m.erase("extinction"); }, kMediumPath, "has no \"extinction\"");
+  expect_medium_rejected([](json& m) { m.erase("albedo"); }, kMediumPath, "has no \"albedo\"");
+  expect_medium_rejected([](json& m) { m.erase("phase"); }, kMediumPath, "has no \"phase\"");
+  expect_medium_rejected([](json& m) { m["extinction"] = "thick"; }, kMediumPath + ".extinction", "must be a number");
+  expect_medium_rejected([](json& m) { m["extinction"] = 0.0; }, kMediumPath, "must be finite and > 0");
+  expect_medium_rejected([](json& m) { m["albedo"] = {0.5, 0.5}; }, kMediumPath + ".albedo", "array of 3 numbers");
+  expect_medium_rejected([](json& m) { m["albedo"] = {0.5, 1.2, 0.5}; }, kMediumPath, "albedo channel 1");
+  expect_medium_rejected([](json& m) { m["phase"] = "isotropic"; }, kMediumPath + ".phase", "with a \"type\"");
+  expect_medium_rejected([](json& m) { m["phase"] = {{"type", "rayleigh"}}; }, kMediumPath + ".phase.type",
+                         "unknown phase function");
+  expect_medium_rejected([](json& m) { m["phase"] = {{"type", "henyey-greenstein"}}; }, kMediumPath + ".phase",
+                         "has no \"g\"");
+  expect_medium_rejected([](json& m) { m["phase"] = {{"type", "schlick"}, {"k", 1.0}}; }, kMediumPath, "k = 1");
+  expect_medium_rejected([](json& m) { m["phase"] = {{"type", "schlick"}, {"g", 0.5}}; }, kMediumPath + ".phase.g",
+                         "unknown field");
+  expect_medium_rejected([](json& m) { m["phase"] = {{"type", "isotropic"}, {"g", 0.5}}; }, kMediumPath + ".phase.g",
+                         "unknown field");
+}
+
+TEST(GltfSceneLoader, DiffuseQuad) {
+  const LoadedScene loaded = load_gltf_scene(kScenes + "/diffuse_quad.gltf");
+  EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+  const Scene& scene = loaded.scene;
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.triangle_count(), 2u);
+  const Material& plane = scene.materials.at(static_cast<std::size_t>(scene.meshes[0].material_index));
+  EXPECT_EQ(plane.roughness, 1.0f);
+  EXPECT_EQ(plane.metallic, 0.0f);
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_NEAR(scene.lights[0].front_normal.y, -1.0, 1e-15);
+  EXPECT_TRUE(scene.portals.empty());
+  EXPECT_FALSE(scene.medium.has_value());
 }
 
 }  // namespace

@@ -39,6 +39,9 @@ struct PolygonLight {
   glm::dvec3 front_normal{0.0};      // unit, towards the front side
   glm::dvec3 centroid{0.0};          // vertex average (a point on the plane)
   double area = 0.0;                 // m^2
+  // The band-limited angular emission (scene_effects.h): Legendre coefficients of the profile
+  // about front_normal; empty for a uniform (diffuse) emitter.
+  std::vector<double> emission_profile;
 };
 
 // Validates the polygon (see above) and computes its normal, centroid and area. Throws

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "camera.h"
 #include "material.h"
 #include "polygon_light.h"
+#include "scene_effects.h"
 
 namespace shclip::host {
 
@@ -32,6 +34,8 @@ struct Scene {
   std::vector<TriangleMesh> meshes;
   std::vector<Material> materials;
   std::vector<PolygonLight> lights;
+  std::vector<PolygonPortal> portals;          // SHCLIP_portal nodes (scene_effects.h)
+  std::optional<HomogeneousMedium> medium;      // the file's SHCLIP_medium, if any
   Camera camera;
 
   std::size_t triangle_count() const;

@@ -14,6 +14,9 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
                        two-sided quad whose plane contains the camera (seen edge-on).
   glossy_plane.gltf    in the spirit of Belcour et al. 2018, Fig. 3 (after Arvo 1995): one tilted
                        quad light over a large glossy plane (roughness 0.25), seen at a low angle.
+  diffuse_quad.gltf    the smallest scene: one quad light over a plane of a diffuse-only material
+                       (roughness 1, not metallic): no occluder, no glossy material, no effect beyond
+                       polygon lights (host/features: its features are polygon-lights and diffuse).
 
 Python 3 standard library only. Coordinates are rounded to 6 decimals before they are stored, so
 the files do not depend on the last bit of the platform's sin and cos.
@@ -382,10 +385,23 @@ def glossy_plane():
     return writer.text()
 
 
+def diffuse_quad():
+    writer = GltfWriter()
+    writer.add_geometry("plane", quad_mesh([-4.0, 0.0, 4.0], [8.0, 0.0, 0.0], [0.0, 0.0, -8.0]))
+    writer.add_mesh_node("diffuse_plane", "plane", writer.add_material("matte", (0.7, 0.7, 0.7), 0.0, 1.0))
+    # 1 m x 1 m, 1.5 m up, facing down: counter-clockwise seen from below.
+    quad = [[-0.5, 0.0, -0.5], [0.5, 0.0, -0.5], [0.5, 0.0, 0.5], [-0.5, 0.0, 0.5]]
+    assert newell_normal(quad)[1] < 0
+    writer.add_light("quad_light", quad, [5.0, 5.0, 5.0], translation=[0.0, 1.5, 0.0])
+    writer.add_camera([0.0, 2.0, 4.0], [0.0, 0.0, 0.0], 45.0)
+    return writer.text()
+
+
 SCENES = {
     "room_spheres.gltf": room_spheres,
     "polygon_lights.gltf": polygon_lights,
     "glossy_plane.gltf": glossy_plane,
+    "diffuse_quad.gltf": diffuse_quad,
 }
 
 

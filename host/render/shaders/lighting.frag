@@ -17,6 +17,11 @@
 //                               running mean of frames 0..mc_frame_index (mc_previous_mean holds
 //                               frames 0..k-1, ping-pong); emitters and background as above
 // Emitter pixels get their light's radiance unchanged; background pixels are black.
+// Then the scene's effects (host/features/render_plan.h), each compiled only when defined:
+//   SHCLIP_FEATURE_POLYGON_LIGHTS  the loop over the polygon lights (without it a pixel sees none)
+//   SHCLIP_FEATURE_EMITTERS, SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_MEDIUM, SHCLIP_FEATURE_SHADOWS:
+//                                  not implemented yet (issue 7): each stops the compile with an
+//                                  #error naming it (the renderers reject such scenes earlier)
 //
 // Written for software drivers (llvmpipe): the light loop runs to a uniform bound with a
 // straight-line body (no return, break or continue inside loops), the vertex loop to the light's
@@ -42,6 +47,19 @@
 #include "shaders/monte_carlo_lighting.glsl"  // include path: glsl/ and host/monte_carlo/
 #else
 #error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC, SHCLIP_RENDER_METHOD_ARVO or SHCLIP_RENDER_METHOD_MC"
+#endif
+
+#if defined(SHCLIP_FEATURE_EMITTERS)
+#error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass (issue 7)"
+#endif
+#if defined(SHCLIP_FEATURE_PORTALS)
+#error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass (issue 7)"
+#endif
+#if defined(SHCLIP_FEATURE_MEDIUM)
+#error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the lighting pass (issue 7)"
+#endif
+#if defined(SHCLIP_FEATURE_SHADOWS)
+#error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass (issue 7)"
 #endif
 
 // One light, std430 (160 bytes; GlDeferredRenderer packs the same layout).
@@ -209,7 +227,9 @@ void main() {
     point.roughness = diffuse_and_roughness.w;
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
+#if defined(SHCLIP_FEATURE_POLYGON_LIGHTS)
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
+#endif
 #if defined(SHCLIP_RENDER_METHOD_MC)
     // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background
     // pixels skip it and so stay exact.

@@ -1,0 +1,35 @@
+#include "lighting_shader_variant.h"
+
+#include "gpu_compute.h"
+
+// shaders/lighting.frag, includes resolved at build time (CMakeLists.txt).
+namespace shclip::gpu {
+extern const char kRenderLightingFragmentSource[];
+}  // namespace shclip::gpu
+
+namespace shclip::host {
+
+std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
+                                    const RenderPlan& plan) {
+  std::string defines;
+  switch (method) {
+    case ShadingMethod::sh:
+    case ShadingMethod::sh_legendre:
+      defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" +
+                (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
+                brdf_sh_defines;
+      break;
+    case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
+    case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
+    case ShadingMethod::mc: defines = "#define SHCLIP_RENDER_METHOD_MC\n"; break;
+  }
+  return defines + plan.shader_define_block();
+}
+
+std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
+                                   const RenderPlan& plan) {
+  return gpu::insert_after_version(gpu::kRenderLightingFragmentSource,
+                                   lighting_shader_defines(method, order, brdf_sh_defines, plan));
+}
+
+}  // namespace shclip::host

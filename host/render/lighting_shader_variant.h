@@ -1,0 +1,24 @@
+// The lighting shader's compile-time variant: the #defines of the method and order
+// (shaders/lighting.frag's header) followed by the scene's feature #defines from its render plan
+// (host/features/render_plan.h), and the OpenGL source they make. The Vulkan SPIR-V is compiled
+// at build time with the method defines and SHCLIP_FEATURE_POLYGON_LIGHTS (CMakeLists.txt).
+#pragma once
+
+#include <string>
+
+#include "render_plan.h"
+#include "shading_method.h"
+
+namespace shclip::host {
+
+// brdf_sh_defines: brdf_sh_table.glsl's grid macros (used by sh and sh-legendre). order is used
+// by the methods that take one (shading_method_uses_order).
+std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
+                                    const RenderPlan& plan);
+
+// shaders/lighting.frag (includes resolved) with lighting_shader_defines after its #version line:
+// the exact text GlDeferredRenderer compiles.
+std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
+                                   const RenderPlan& plan);
+
+}  // namespace shclip::host

@@ -1,0 +1,102 @@
+// The lighting shader's variant for a scene: the generated source of the diffuse-only quad-light
+// scene compiles in none of the emitter, portal, medium or shadow code (checked on the source
+// preprocessed by glslangValidator -E, with every method), and a plan with those effects does.
+#include "lighting_shader_variant.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gltf_scene_loader.h"
+
+#ifndef SHCLIP_GLSLANG_VALIDATOR
+#error "SHCLIP_GLSLANG_VALIDATOR must name glslangValidator"
+#endif
+
+namespace shclip::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = SHCLIP_SCENES_DIRECTORY;
+// The grid macros of brdf_sh_table.glsl (their values do not matter to the preprocessor).
+const std::string kBrdfShDefines =
+    "#define SHCLIP_BRDF_SH_TABLE_ROUGHNESS_COUNT 32\n#define SHCLIP_BRDF_SH_TABLE_VIEW_COUNT 64\n"
+    "#define SHCLIP_BRDF_SH_TABLE_ORDER 16\n#define SHCLIP_BRDF_SH_TABLE_MINIMUM_ROUGHNESS 0.05\n"
+    "#define SHCLIP_BRDF_SH_TABLE_MINIMUM_COS_THETA_VIEW 0.00390625\n";
+
+struct Preprocessed {
+  int exit_code = -1;
+  std::string output;  // the preprocessed text, or the errors
+};
+
+// glslangValidator -E on the source (as a fragment shader).
+Preprocessed preprocess(const std::string& source) {
+  const fs::path directory = fs::temp_directory_path() / ("shclip_lighting_variant_" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  const fs::path input = directory / "lighting.frag", output = directory / "out.txt";
+  std::ofstream(input) << source;
+  const std::string command = std::string("'") + SHCLIP_GLSLANG_VALIDATOR + "' -E '" + input.string() + "' >'" +
+                              output.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  Preprocessed result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(output);
+  std::ostringstream text;
+  text << in.rdbuf();
+  result.output = text.str();
+  fs::remove_all(directory);
+  return result;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+const ShadingMethod kMethods[] = {ShadingMethod::sh, ShadingMethod::sh_legendre, ShadingMethod::ltc,
+                                  ShadingMethod::arvo, ShadingMethod::mc};
+
+TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) {
+  const Scene scene = load_gltf_scene(kScenes + "/diffuse_quad.gltf").scene;
+  const RenderPlan plan = make_deferred_renderer_plan(derive_scene_features(scene), "the test");
+  for (ShadingMethod method : kMethods) {
+    SCOPED_TRACE(shading_method_name(method));
+    const std::string source = lighting_shader_source(method, 3, kBrdfShDefines, plan);
+    EXPECT_TRUE(contains(source, "#define SHCLIP_FEATURE_POLYGON_LIGHTS\n"));
+    for (const char* absent : {"#define SHCLIP_FEATURE_EMITTERS", "#define SHCLIP_FEATURE_PORTALS",
+                               "#define SHCLIP_FEATURE_MEDIUM", "#define SHCLIP_FEATURE_SHADOWS"})
+      EXPECT_FALSE(contains(source, absent)) << absent;
+    const Preprocessed preprocessed = preprocess(source);
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    // The light loop is compiled in; no code of another effect is.
+    EXPECT_TRUE(contains(preprocessed.output, "light_contribution(light, point)"));
+    for (const char* absent : {"emitters", "portals", "participating media", "shadows"})
+      EXPECT_FALSE(contains(preprocessed.output, absent)) << absent;
+  }
+}
+
+TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
+  // Today the code of each such effect is an #error naming it (lighting.frag): the variant that
+  // asks for it stops there.
+  for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::medium, SceneFeature::shadows}) {
+    SCOPED_TRACE(scene_feature_name(feature));
+    const RenderPlan plan = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, feature});
+    const Preprocessed preprocessed = preprocess(lighting_shader_source(ShadingMethod::sh, 3, kBrdfShDefines, plan));
+    EXPECT_NE(preprocessed.exit_code, 0);
+    EXPECT_TRUE(contains(preprocessed.output, std::string(scene_feature_define(feature)) + ": ")) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "not implemented yet")) << preprocessed.output;
+  }
+  // Without polygon lights the light loop is left out.
+  const Preprocessed no_lights = preprocess(lighting_shader_source(ShadingMethod::ltc, 0, "", make_render_plan({})));
+  ASSERT_EQ(no_lights.exit_code, 0) << no_lights.output;
+  EXPECT_FALSE(contains(no_lights.output, "light_contribution(light, point)"));
+}
+
+}  // namespace
+}  // namespace shclip::host
