@@ -14,6 +14,7 @@ add_library(shclip STATIC
   arvo_phong.cpp
   ggx_brdf.cpp
   ltc.cpp
+  spherical_harmonic_product.cpp
 )
 add_library(shclip::shclip ALIAS shclip)
 target_include_directories(shclip PUBLIC
@@ -46,6 +47,7 @@ if(SHCLIP_BUILD_TESTS)
     arvo_phong_test
     ggx_brdf_test
     ltc_test
+    spherical_harmonic_product_test
   )
   foreach(test_name IN LISTS SHCLIP_UNIT_TESTS)
     add_executable(${test_name} ${test_name}.cpp)

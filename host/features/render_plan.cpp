@@ -51,24 +51,37 @@ RenderPlan make_render_plan(const SceneFeatureSet& features) {
   return plan;
 }
 
-bool deferred_renderer_draws(SceneFeature feature) {
-  return feature == SceneFeature::polygon_lights || feature == SceneFeature::diffuse ||
-         feature == SceneFeature::glossy;
+SceneFeatureSet deferred_renderer_features() {
+  return {SceneFeature::polygon_lights, SceneFeature::diffuse, SceneFeature::glossy};
 }
 
-RenderPlan make_deferred_renderer_plan(const SceneFeatureSet& features, const std::string& renderer) {
-  SceneFeatureSet drawn = features;
+SceneFeatureSet reference_renderer_features() {
+  SceneFeatureSet features = deferred_renderer_features();
+  features.add(SceneFeature::emitters);
+  return features;
+}
+
+RenderPlan make_renderer_plan(const SceneFeatureSet& features, const SceneFeatureSet& drawn,
+                              const std::string& renderer) {
+  SceneFeatureSet planned = features;
   std::string missing;
   for (SceneFeature feature : features.present()) {
-    if (deferred_renderer_draws(feature)) continue;
-    drawn.remove(feature);
+    if (drawn.has(feature)) continue;
+    planned.remove(feature);
     if (feature == SceneFeature::shadows) continue;  // unshadowed by definition (see render_plan.h)
     missing += std::string(missing.empty() ? "" : ", ") + scene_feature_name(feature);
   }
-  if (!missing.empty())
-    throw NotImplementedYet("the scene calls for " + missing + ": not implemented yet in " + renderer +
-                            " (it draws polygon-lights on diffuse and glossy surfaces, unshadowed)");
-  return make_render_plan(drawn);
+  if (!missing.empty()) {
+    std::string draws;
+    for (SceneFeature feature : drawn.present()) draws += std::string(draws.empty() ? "" : ", ") + scene_feature_name(feature);
+    throw NotImplementedYet("the scene calls for " + missing + ": not implemented yet in " + renderer + " (it draws " +
+                            draws + ", unshadowed)");
+  }
+  return make_render_plan(planned);
+}
+
+RenderPlan make_deferred_renderer_plan(const SceneFeatureSet& features, const std::string& renderer) {
+  return make_renderer_plan(features, deferred_renderer_features(), renderer);
 }
 
 }  // namespace shclip::host

@@ -10,11 +10,11 @@
 //   diffuse, glossy (none: every variant shades the shared Lambert + GGX BRDF)
 // gbuffer and lighting are always there; a pass is listed only when its feature is present.
 //
-// The deferred renderers (OpenGL, Vulkan) and the CPU reference draw polygon-lights, diffuse and
-// glossy today. make_deferred_renderer_plan rejects a scene that marks an effect they cannot draw
-// yet (emitters, portals, medium) with NotImplementedYet, and drops `shadows` from the plan it
-// returns: those renderers are unshadowed by definition (host/render/README.md), which
-// shclip-render says in a warning for such a scene.
+// The deferred renderers (OpenGL, Vulkan) draw polygon-lights, diffuse and glossy today, the CPU
+// reference emitters too. make_renderer_plan rejects a scene that marks an effect the renderer
+// cannot draw yet with NotImplementedYet, and drops `shadows` from the plan it returns: those
+// renderers are unshadowed by definition (host/render/README.md), which shclip-render says in a
+// warning for such a scene.
 #pragma once
 
 #include <stdexcept>
@@ -51,11 +51,17 @@ const char* scene_feature_define(SceneFeature feature);
 
 RenderPlan make_render_plan(const SceneFeatureSet& features);
 
-// The features the deferred renderers and the CPU reference draw today.
-bool deferred_renderer_draws(SceneFeature feature);
+// The features the deferred renderers draw today (polygon-lights, diffuse, glossy) and those of
+// the CPU reference (the same and emitters).
+SceneFeatureSet deferred_renderer_features();
+SceneFeatureSet reference_renderer_features();
 
-// The plan of the deferred renderers for the features (see above); `renderer` names the renderer
-// in the message, e.g. "the OpenGL deferred renderer".
+// The plan of a renderer that draws `drawn` for the scene's features (see above): throws
+// NotImplementedYet naming every marked effect outside `drawn` (shadows excepted: dropped);
+// `renderer` names the renderer in the message, e.g. "the OpenGL deferred renderer".
+RenderPlan make_renderer_plan(const SceneFeatureSet& features, const SceneFeatureSet& drawn,
+                              const std::string& renderer);
+// make_renderer_plan with deferred_renderer_features().
 RenderPlan make_deferred_renderer_plan(const SceneFeatureSet& features, const std::string& renderer);
 
 }  // namespace shclip::host

@@ -61,6 +61,16 @@ TEST(RenderPlan, TheDeferredRenderersRejectEffectsTheyCannotDrawYet) {
   }
 }
 
+TEST(RenderPlan, TheReferenceDrawsEmittersButNotPortalsOrMedia) {
+  const RenderPlan plan = make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::diffuse},
+                                             reference_renderer_features(), "the reference");
+  EXPECT_EQ(plan.shader_defines, (std::vector<std::string>{"SHCLIP_FEATURE_EMITTERS"}));
+  EXPECT_THROW(make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::medium},
+                                  reference_renderer_features(), "the reference"),
+               NotImplementedYet);
+  EXPECT_FALSE(deferred_renderer_features().has(SceneFeature::emitters));
+}
+
 TEST(RenderPlan, TheDeferredRenderersDrawShadowingScenesUnshadowed) {
   const SceneFeatureSet features{SceneFeature::polygon_lights, SceneFeature::shadows, SceneFeature::glossy};
   const RenderPlan plan = make_deferred_renderer_plan(features, "the test renderer");

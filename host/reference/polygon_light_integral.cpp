@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene_effects.h"
 #include "shclip/errors.h"
 #include "shclip/horizon_clipping.h"
 #include "shclip/spherical_polygon.h"
@@ -169,12 +170,18 @@ LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPo
 
   const GgxMaterial<long double>& material = point.material;
   const std::array<long double, 3> radiance = {light.radiance.r, light.radiance.g, light.radiance.b};
+  // A band-limited emitter (scene_effects.h; one-sided, so the point is in front): the radiance
+  // leaving the light towards the point along -l is scaled by the profile of cos = -l . n.
+  const bool has_profile = !light.emission_profile.empty();
+  const LongVector light_normal = frame.to_local(normalize(long_vector(light.front_normal)));
   const ground_truth::Integrand integrand = [&](const ground_truth::Direction& direction, long double* values) {
     // L_light f(v, l) cos(theta_l), per channel; f is 0 below the horizon (rounding at the clipped
     // edge), where the integrand's limit is 0 too.
     const LongVector brdf = point.brdf == ReferenceBrdf::phong ? phong_brdf(material, point.phong_exponent, view, direction)
                                                                : evaluate_brdf(material, view, direction);
-    const long double cosine = direction.z > 0 ? direction.z : 0.0L;
+    long double cosine = direction.z > 0 ? direction.z : 0.0L;
+    if (has_profile)
+      cosine *= evaluate_zonal_emission_profile(light.emission_profile, static_cast<double>(-dot(direction, light_normal)));
     values[0] = radiance[0] * brdf.x * cosine;
     values[1] = radiance[1] * brdf.y * cosine;
     values[2] = radiance[2] * brdf.z * cosine;

@@ -2,8 +2,10 @@
 // viewer, without shadows:
 //
 //   L_out = integral over the light's solid angle, above the horizon, of
-//           L_light * f(v, l) * cos(theta_l) dl
+//           L_light * E(-l . n_light) * f(v, l) * cos(theta_l) dl
 //
+// with E the light's band-limited emission profile (host/scene/scene_effects.h; E = 1 for a
+// uniform light),
 // with f the shared BRDF (shclip/ggx_brdf.h: Lambert + GGX, height-correlated Smith, Schlick) of
 // the point's material. The light's vertices minus the shading point form a spherical polygon
 // (vertices counter-clockwise seen from the point = the light's front faces it = positive, the

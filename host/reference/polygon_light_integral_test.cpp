@@ -17,6 +17,8 @@
 #include "shclip/arvo_phong.h"
 #include "shclip/errors.h"
 #include "shclip/polygon_integrator.h"
+#include "shclip/spherical_harmonic_product.h"
+#include "shclip/spherical_polygon.h"
 
 namespace shclip::host {
 namespace {
@@ -70,6 +72,45 @@ TEST(PolygonLightIntegral, LambertPartMatchesLambertsFormulaForLightsAboveTheHor
   const dvec3 tilted = glm::normalize(dvec3(0.3, -0.2, 1.0));
   expect_lambert_part(ceiling_quad(0.7, 0.4), dvec3(0.1, 0.0, 0.0), tilted, dvec3(0.0, 0.4, 1.0),
                       ceiling_quad(0.7, 0.4).vertices);
+}
+
+// A band-limited emitter (profile E about the light's normal): the Lambert part, grey minus
+// black, is albedo / pi * L * integral over the light of E(-l . n_light) cos(theta); with the light
+// above the horizon cos(theta) = z = sqrt(4 pi / 3) y_10 is band-limited, so the integral is the SH
+// product of z and E (shclip/spherical_harmonic_product.h) against the polygon's basis integrals:
+// an independent route to the reference's quadrature.
+TEST(PolygonLightIntegral, ABandLimitedEmitterMatchesTheShProductOfCosineAndProfile) {
+  const std::vector<double> profile = {1.0, 0.9, 0.35};  // >= 0 on the front hemisphere
+  for (const double x_offset : {0.0, 1.2}) {
+    PolygonLight light = ceiling_quad(1.0, x_offset);
+    light.emission_profile = profile;
+    const dvec3 position(0.0), normal(0, 0, 1), view(0.3, 0.1, 1.0);
+    const float albedo = 0.8f;
+    const LightIntegral grey = integrate_polygon_light(light, point_at(position, normal, view, testing::grey_dielectric(albedo, 0.6f)));
+    const LightIntegral black = integrate_polygon_light(light, point_at(position, normal, view, testing::grey_dielectric(0.0f, 0.6f)));
+
+    const int emission_order = 3, product_order = emission_order + 1;
+    std::vector<double> cosine(4, 0.0);
+    cosine[2] = std::sqrt(4.0 * std::numbers::pi / 3.0);
+    std::vector<double> emission(9), product(16), basis(16);
+    const Vector3<double> axis{-light.front_normal.x, -light.front_normal.y, -light.front_normal.z};
+    rotated_zonal_coefficients(profile.data(), emission_order, axis, emission.data());
+    multiply_spherical_harmonics(cosine.data(), 2, emission.data(), emission_order, product.data(), product_order);
+    std::vector<Vector3<double>> directions;
+    for (const dvec3& v : light.vertices) directions.push_back({v.x - position.x, v.y - position.y, v.z - position.z});
+    project_polygon_onto_spherical_harmonics(make_spherical_polygon<double>(directions), product_order, basis.data());
+    double integral = 0.0;
+    for (int k = 0; k < 16; ++k) integral += product[static_cast<std::size_t>(k)] * basis[static_cast<std::size_t>(k)];
+    for (int c = 0; c < 3; ++c) {
+      const double expected = albedo / std::numbers::pi * light.radiance[c] * integral;
+      EXPECT_NEAR(grey.radiance[c] - black.radiance[c], expected,
+                  grey.error_estimate + black.error_estimate + 1e-12 * expected)
+          << "offset " << x_offset << ", channel " << c;
+    }
+    // The profile matters: the uniform light gives another value.
+    const LightIntegral uniform = integrate_polygon_light(ceiling_quad(1.0, x_offset), point_at(position, normal, view, testing::grey_dielectric(albedo, 0.6f)));
+    EXPECT_GT(std::abs(uniform.radiance.r - grey.radiance.r), 0.1 * grey.radiance.r);
+  }
 }
 
 TEST(PolygonLightIntegral, LambertPartMatchesLambertsFormulaForALightCutByTheHorizon) {

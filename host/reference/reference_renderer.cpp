@@ -11,6 +11,7 @@
 #include "emitter_visibility.h"
 #include "parallel_rows.h"
 #include "render_plan.h"
+#include "scene_effects.h"
 #include "shclip/errors.h"
 
 namespace shclip::host {
@@ -77,7 +78,7 @@ double largest_channel(const RgbImage& image, std::size_t pixel) {
 
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options) {
   // An effect this renderer cannot draw yet is an error, never ignored (render_plan.h).
-  make_deferred_renderer_plan(derive_scene_features(scene), "the CPU reference renderer");
+  make_renderer_plan(derive_scene_features(scene), reference_renderer_features(), "the CPU reference renderer");
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
 
@@ -95,8 +96,14 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
       const double surface_distance =
           gbuffer.hit[pixel] ? static_cast<double>(gbuffer.distance[pixel]) : std::numeric_limits<double>::infinity();
       glm::dvec3 radiance(0.0);
-      if (const auto emitter = nearest_visible_emitter(scene.lights, rays.ray_through_pixel(x, y), surface_distance)) {
-        radiance = scene.lights[static_cast<std::size_t>(emitter->light_index)].radiance;
+      const Ray ray = rays.ray_through_pixel(x, y);
+      if (const auto emitter = nearest_visible_emitter(scene.lights, ray, surface_distance)) {
+        const PolygonLight& light = scene.lights[static_cast<std::size_t>(emitter->light_index)];
+        radiance = light.radiance;
+        // A band-limited emitter's radiance towards the camera (-ray direction).
+        if (!light.emission_profile.empty())
+          radiance *= evaluate_zonal_emission_profile(
+              light.emission_profile, -glm::dot(glm::normalize(ray.direction), light.front_normal));
         render.pixel_kind[pixel] = PixelKind::emitter;
       } else if (gbuffer.hit[pixel]) {
         const LightIntegral shading = shade_surface_pixel(

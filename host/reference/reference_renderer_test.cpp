@@ -216,3 +216,55 @@ TEST(ReferenceRenderer, ErrorImageHoldsTheAbsoluteAndRelativeEstimates) {
 
 }  // namespace
 }  // namespace shclip::host
+
+namespace shclip::host {
+namespace {
+
+// A band-limited emitter seen from below its plane: each emitter pixel is the radiance times the
+// profile of the cosine between the light's normal and the direction to the camera; surfaces get
+// the profile too (a forward-peaked profile brightens the floor under the light less than the
+// uniform light, by at most its range). A scene marking portals or a medium is rejected.
+TEST(ReferenceRenderer, DrawsBandLimitedEmittersAndRejectsPortalsAndMedia) {
+  Scene scene = load_gltf_scene(kScenes + "/diffuse_quad.gltf").scene;
+  glm::dmat4 camera_to_world(1.0);
+  camera_to_world[3] = glm::dvec4(0.0, 0.8, 3.5, 1.0);
+  scene.camera = make_perspective_camera("low camera", camera_to_world, 0.9, 0.05, 0.0);
+  const int width = 32, height = 18;
+  const ReferenceRender uniform = render_reference(scene, width, height);
+  const std::vector<double> profile = {0.5, 0.5};  // (1 + cos) / 2, in [0.5, 1] on the front
+  scene.lights.at(0).emission_profile = profile;
+  const ReferenceRender emitter = render_reference(scene, width, height);
+  const PrimaryRays rays(scene.camera, width, height);
+  int emitter_pixels = 0, surface_pixels = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
+      ASSERT_EQ(emitter.pixel_kind[pixel], uniform.pixel_kind[pixel]);
+      if (emitter.pixel_kind[pixel] == PixelKind::emitter) {
+        ++emitter_pixels;
+        const double cosine = -glm::dot(glm::normalize(rays.ray_through_pixel(x, y).direction), scene.lights[0].front_normal);
+        ASSERT_GT(cosine, 0.0);
+        EXPECT_FLOAT_EQ(emitter.radiance.at(x, y, 0), static_cast<float>(scene.lights[0].radiance.x * 0.5 * (1.0 + cosine)));
+      } else if (emitter.pixel_kind[pixel] == PixelKind::surface && uniform.radiance.at(x, y, 0) > 0.0f) {
+        ++surface_pixels;
+        const double ratio = emitter.radiance.at(x, y, 0) / uniform.radiance.at(x, y, 0);
+        EXPECT_GE(ratio, 0.5 - 1e-6);
+        EXPECT_LE(ratio, 1.0 + 1e-6);
+      }
+    }
+  EXPECT_GT(emitter_pixels, 0);
+  EXPECT_GT(surface_pixels, 100);
+
+  scene.medium = make_homogeneous_medium(0.1, glm::dvec3(0.5), PhaseFunctionKind::isotropic, 0.0);
+  try {
+    render_reference(scene, 4, 2);
+    ADD_FAILURE() << "a scene with a medium was rendered";
+  } catch (const InvalidInput& error) {
+    EXPECT_NE(std::string(error.what()).find("medium: not implemented yet in the CPU reference renderer"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace shclip::host

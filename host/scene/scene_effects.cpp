@@ -5,26 +5,14 @@
 #include <sstream>
 
 #include "shclip/errors.h"
+#include "shclip/spherical_harmonics.h"
 
 namespace shclip::host {
 
 double evaluate_zonal_emission_profile(const std::vector<double>& legendre_coefficients, double cos_theta) {
-  // P_0 = 1, P_1 = x, l P_l = (2l - 1) x P_(l-1) - (l - 1) P_(l-2).
-  double previous = 1.0, current = cos_theta, sum = 0.0;
-  for (std::size_t l = 0; l < legendre_coefficients.size(); ++l) {
-    double value;
-    if (l == 0) {
-      value = 1.0;
-    } else if (l == 1) {
-      value = cos_theta;
-    } else {
-      const double degree = static_cast<double>(l);
-      value = ((2.0 * degree - 1.0) * cos_theta * current - (degree - 1.0) * previous) / degree;
-      previous = current;
-      current = value;
-    }
-    sum += legendre_coefficients[l] * value;
-  }
+  double sum = 0.0;
+  for (std::size_t l = 0; l < legendre_coefficients.size(); ++l)
+    sum += legendre_coefficients[l] * legendre_polynomial(static_cast<int>(l), cos_theta);
   return sum;
 }
 

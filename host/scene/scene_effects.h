@@ -23,7 +23,7 @@ inline constexpr std::size_t kMaximumEmissionProfileOrder = 16;
 // Points in [0, 1] (cos theta over the front hemisphere) at which a profile must be >= 0.
 inline constexpr int kEmissionProfileCheckPoints = 1025;
 
-// sum_l coefficients[l] P_l(cos_theta), by the three-term Legendre recurrence.
+// sum_l coefficients[l] P_l(cos_theta) (shclip::legendre_polynomial).
 double evaluate_zonal_emission_profile(const std::vector<double>& legendre_coefficients, double cos_theta);
 // Checks 1..kMaximumEmissionProfileOrder finite coefficients whose profile is >= 0 (within
 // 1e-9 of the largest coefficient magnitude) at kEmissionProfileCheckPoints evenly spaced
