@@ -57,6 +57,7 @@ namespace shclip::gpu {
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                      \
   /* added for the deferred renderer (host/render) */                   \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                      \
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                    \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                      \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                        \
   X(PFNGLGENTEXTURESPROC, GenTextures)                                  \

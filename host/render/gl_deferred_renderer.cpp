@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
 #include "lighting_shader_variant.h"
+#include "shclip/spherical_harmonic_product.h"
 #include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
@@ -69,7 +71,13 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
                        " (both must be positive)");
   // The effects the scene calls for: the lighting shader's feature #defines; an effect not drawn
   // yet is an error before any GL work (host/features/render_plan.h).
-  plan_ = make_deferred_renderer_plan(derive_scene_features(scene), "the OpenGL deferred renderer");
+  // The OpenGL renderer also draws band-limited emitters (with the sh methods).
+  SceneFeatureSet drawn = deferred_renderer_features();
+  drawn.add(SceneFeature::emitters);
+  plan_ = make_renderer_plan(derive_scene_features(scene), drawn, "the OpenGL deferred renderer");
+  if (plan_.features.has(SceneFeature::emitters))
+    for (const PolygonLight& light : scene.lights)
+      emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));
   std::string error;
   context_ = gpu::GlContext::create(error);
   if (!context_) throw std::runtime_error("no OpenGL 4.5 context: " + error);
@@ -121,6 +129,24 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, light_buffer_);
   gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedRenderLight)),
                 packed_lights.data(), GL_STATIC_DRAW);
+  if (plan_.features.has(SceneFeature::emitters)) {
+    // lighting.frag's std430 EmissionProfile: the front normal (vec4), then 16 Legendre
+    // coefficients (a uniform light: 1, 0, ...).
+    std::vector<float> profiles;
+    for (const PolygonLight& light : scene.lights) {
+      const std::size_t offset = profiles.size();
+      profiles.resize(offset + 20, 0.0f);
+      for (int c = 0; c < 3; ++c) profiles[offset + static_cast<std::size_t>(c)] = static_cast<float>(light.front_normal[c]);
+      if (light.emission_profile.empty()) profiles[offset + 4] = 1.0f;
+      for (std::size_t l = 0; l < light.emission_profile.size(); ++l)
+        profiles[offset + 4 + l] = static_cast<float>(light.emission_profile[l]);
+    }
+    if (profiles.empty()) profiles.resize(20, 0.0f);
+    gl.GenBuffers(1, &emission_profile_buffer_);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, emission_profile_buffer_);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(profiles.size() * sizeof(float)), profiles.data(),
+                  GL_STATIC_DRAW);
+  }
   const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
   gl.GenBuffers(1, &brdf_sh_buffer_);
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, brdf_sh_buffer_);
@@ -179,7 +205,8 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   gl.GenVertexArrays(1, &empty_vertex_array_);
   gl.GenQueries(3, queries_);
   gbuffer_program_ = context_->build_program(
-      {{GL_VERTEX_SHADER, gpu::kRenderGbufferVertexSource}, {GL_FRAGMENT_SHADER, gpu::kRenderGbufferFragmentSource}},
+      {{GL_VERTEX_SHADER, gpu::kRenderGbufferVertexSource},
+       {GL_FRAGMENT_SHADER, gpu::insert_after_version(gpu::kRenderGbufferFragmentSource, plan_.shader_define_block())}},
       error);
   if (!gbuffer_program_) throw std::runtime_error("the G-buffer shaders: " + error);
   context_->check_error("setting up the OpenGL deferred renderer");
@@ -206,6 +233,8 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   gl.DeleteTextures(2, ltc_textures_);
   if (light_buffer_) gl.DeleteBuffers(1, &light_buffer_);
   if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
+  if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
+  for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
   if (empty_vertex_array_) gl.DeleteVertexArrays(1, &empty_vertex_array_);
   if (queries_[0]) gl.DeleteQueries(3, queries_);
 }
@@ -220,13 +249,35 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
   std::string error;
   const unsigned program = context_->build_program(
       {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
-       {GL_FRAGMENT_SHADER, lighting_shader_source(method, order, brdf_sh_defines_, plan_)}},
+       {GL_FRAGMENT_SHADER, lighting_shader_source(method, order, brdf_sh_defines_, plan_, emission_order_)}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +
                              (order ? ", order " + std::to_string(order) : std::string()) + "): " + error);
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lighting_programs_.emplace(key, program);
+  if (plan_.features.has(SceneFeature::emitters) && !triple_product_buffers_.count(order)) {
+    // The triple products G(k, i, j), k < order^2 (BRDF), i < (order + M - 1)^2 (polygon),
+    // j < M^2 (emission): lighting.frag's std430 TripleProduct (int, int, int, float).
+    const std::vector<SphericalHarmonicTripleProduct> table =
+        spherical_harmonic_triple_products(order, order + emission_order_ - 1, emission_order_);
+    std::vector<std::int32_t> words;
+    for (const SphericalHarmonicTripleProduct& entry : table) {
+      const float value = static_cast<float>(entry.value);
+      std::int32_t value_bits;
+      std::memcpy(&value_bits, &value, sizeof value_bits);
+      words.insert(words.end(), {entry.result, entry.first, entry.second, value_bits});
+    }
+    if (words.empty()) words.resize(4, 0);
+    const gpu::GlFunctions& gl = context_->gl();
+    unsigned buffer = 0;
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words.size() * sizeof(std::int32_t)), words.data(),
+                  GL_STATIC_DRAW);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    triple_product_buffers_[order] = {buffer, static_cast<int>(table.size())};
+  }
   return program;
 }
 
@@ -260,6 +311,9 @@ void GlDeferredRenderer::draw_gbuffer() {
     gl.BindVertexArray(mesh.vertex_array);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   };
+  // No emission profile on surfaces (gbuffer.frag; the uniform keeps the last emitter's count
+  // from the previous frame otherwise).
+  gl.Uniform1i(gl.GetUniformLocation(gbuffer_program_, "emission_profile_count"), 0);
   gl.Uniform1i(kind, static_cast<GLint>(GpuPixelKind::surface));
   for (const MeshBuffers& mesh : meshes_) {
     const Material& material = scene_.materials.at(static_cast<std::size_t>(mesh.material_index));
@@ -276,9 +330,23 @@ void GlDeferredRenderer::draw_gbuffer() {
   gl.Uniform1f(roughness, 0.0f);
   gl.Uniform3f(specular, 0.0f, 0.0f, 0.0f);
   gl.Uniform1f(exponent, 0.0f);
+  // Band-limited emitters' profiles (gbuffer.frag; locations -1, no-ops, without the feature).
+  const glm::dvec3 eye = scene_.camera.position();
+  gl.Uniform3f(gl.GetUniformLocation(gbuffer_program_, "camera_position"), static_cast<float>(eye.x),
+               static_cast<float>(eye.y), static_cast<float>(eye.z));
+  const GLint emitter_normal = gl.GetUniformLocation(gbuffer_program_, "emitter_normal");
+  const GLint profile_count = gl.GetUniformLocation(gbuffer_program_, "emission_profile_count");
+  const GLint profile = gl.GetUniformLocation(gbuffer_program_, "emission_profile");
   for (const MeshBuffers& mesh : lights_) {
     const PolygonLight& light = scene_.lights[static_cast<std::size_t>(mesh.material_index)];
     gl.Uniform1i(material_index, -1);
+    gl.Uniform3f(emitter_normal, static_cast<float>(light.front_normal.x), static_cast<float>(light.front_normal.y),
+                 static_cast<float>(light.front_normal.z));
+    gl.Uniform1i(profile_count, static_cast<GLint>(light.emission_profile.size()));
+    if (!light.emission_profile.empty()) {
+      const std::vector<float> coefficients(light.emission_profile.begin(), light.emission_profile.end());
+      gl.Uniform1fv(profile, static_cast<GLsizei>(coefficients.size()), coefficients.data());
+    }
     // The radiance, rounded to float exactly as the reference rounds it.
     gl.Uniform3f(diffuse, static_cast<float>(light.radiance.x), static_cast<float>(light.radiance.y),
                  static_cast<float>(light.radiance.z));
@@ -317,6 +385,11 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
+  if (const auto found = triple_product_buffers_.find(current_order_); found != triple_product_buffers_.end()) {
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
+    gl.Uniform1i(gl.GetUniformLocation(program, "triple_product_count"), found->second.second);
+  }
   gl.BindVertexArray(empty_vertex_array_);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindVertexArray(0);
@@ -352,6 +425,11 @@ RgbImage GlDeferredRenderer::read_radiance() {
 
 GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int frames) {
   check_render_request(method, order, frames, brdf_sh_order_);
+  if (plan_.features.has(SceneFeature::emitters) && !shading_method_uses_order(method))
+    throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
+                                        "renderer's ") + shading_method_name(method) +
+                            " method (band-limited emitters are drawn by sh and sh-legendre)");
+  current_order_ = order;
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();
   GlRenderResult result;

@@ -90,7 +90,9 @@ class GlDeferredRenderer {
   // of the `frames` progressive frames (the same random numbers on every call). The
   // order is used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and
   // ignored by the others. A newly compiled variant first draws one untimed frame (a driver may
-  // finish compiling at the first draw).
+  // finish compiling at the first draw). A scene with band-limited emitters is drawn by sh and
+  // sh-legendre only (the polygon projected to order + M - 1, M the profiles' order); the other
+  // methods throw NotImplementedYet for it.
   GlRenderResult render(ShadingMethod method, int order, int frames = 1);
 
   // mc: estimator iterations per pixel, per light, per frame (>= 1, else InvalidInput; default
@@ -134,6 +136,12 @@ class GlDeferredRenderer {
   unsigned queries_[3] = {0, 0, 0};  // frame start, frame end (timestamps), lighting (elapsed)
   std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
   RenderPlan plan_;              // the scene's features: the lighting shader's feature #defines
+  // Band-limited emitters (plan_ has emitters): the profiles' order M, the per-light profiles
+  // (lighting.frag's EmissionProfile), and per SH order the triple-product table and its length.
+  int emission_order_ = 1;
+  unsigned emission_profile_buffer_ = 0;
+  std::map<int, std::pair<unsigned, int>> triple_product_buffers_;
+  int current_order_ = 0;        // the order of the render in progress
   std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
   int brdf_sh_order_ = 0;
 };

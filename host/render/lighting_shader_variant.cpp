@@ -10,12 +10,17 @@ extern const char kRenderLightingFragmentSource[];
 namespace shclip::host {
 
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                    const RenderPlan& plan) {
+                                    const RenderPlan& plan, int emission_order) {
+  const bool emitters = plan.features.has(SceneFeature::emitters);
   std::string defines;
   switch (method) {
     case ShadingMethod::sh:
     case ShadingMethod::sh_legendre:
-      defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" +
+      defines = "#define SHCLIP_RENDER_METHOD_SH\n#define SHCLIP_MAX_ORDER " +
+                std::to_string(emitters ? order + emission_order - 1 : order) + "\n" +
+                (emitters ? "#define SHCLIP_BRDF_ORDER " + std::to_string(order) + "\n#define SHCLIP_EMISSION_ORDER " +
+                                std::to_string(emission_order) + "\n"
+                          : std::string()) +
                 (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
                 brdf_sh_defines;
       break;
@@ -27,9 +32,9 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
 }
 
 std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                   const RenderPlan& plan) {
+                                   const RenderPlan& plan, int emission_order) {
   return gpu::insert_after_version(gpu::kRenderLightingFragmentSource,
-                                   lighting_shader_defines(method, order, brdf_sh_defines, plan));
+                                   lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order));
 }
 
 }  // namespace shclip::host

@@ -12,13 +12,15 @@
 namespace shclip::host {
 
 // brdf_sh_defines: brdf_sh_table.glsl's grid macros (used by sh and sh-legendre). order is used
-// by the methods that take one (shading_method_uses_order).
+// by the methods that take one (shading_method_uses_order). With the emitters feature, the sh
+// methods get SHCLIP_BRDF_ORDER order, SHCLIP_EMISSION_ORDER emission_order and SHCLIP_MAX_ORDER
+// order + emission_order - 1 (lighting.frag).
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                    const RenderPlan& plan);
+                                    const RenderPlan& plan, int emission_order = 1);
 
 // shaders/lighting.frag (includes resolved) with lighting_shader_defines after its #version line:
 // the exact text GlDeferredRenderer compiles.
 std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                   const RenderPlan& plan);
+                                   const RenderPlan& plan, int emission_order = 1);
 
 }  // namespace shclip::host

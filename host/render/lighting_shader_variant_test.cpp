@@ -76,21 +76,34 @@ TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) 
     ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
     // The light loop is compiled in; no code of another effect is.
     EXPECT_TRUE(contains(preprocessed.output, "light_contribution(light, point)"));
+    EXPECT_FALSE(contains(preprocessed.output, "emission_weighted_basis_integrals"));
     for (const char* absent : {"emitters", "portals", "participating media", "shadows"})
       EXPECT_FALSE(contains(preprocessed.output, absent)) << absent;
   }
 }
 
 TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
-  // Today the code of each such effect is an #error naming it (lighting.frag): the variant that
-  // asks for it stops there.
+  // Today the code of the portals, the medium and shadows is an #error naming each (lighting.frag),
+  // as is that of emitters for methods other than sh: the variant that asks for it stops there.
   for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::medium, SceneFeature::shadows}) {
     SCOPED_TRACE(scene_feature_name(feature));
     const RenderPlan plan = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, feature});
-    const Preprocessed preprocessed = preprocess(lighting_shader_source(ShadingMethod::sh, 3, kBrdfShDefines, plan));
+    // Emitters are drawn by the sh methods only: another method reaches the #error.
+    const ShadingMethod method = feature == SceneFeature::emitters ? ShadingMethod::ltc : ShadingMethod::sh;
+    const Preprocessed preprocessed = preprocess(lighting_shader_source(method, 3, kBrdfShDefines, plan));
     EXPECT_NE(preprocessed.exit_code, 0);
     EXPECT_TRUE(contains(preprocessed.output, std::string(scene_feature_define(feature)) + ": ")) << preprocessed.output;
     EXPECT_TRUE(contains(preprocessed.output, "not implemented yet")) << preprocessed.output;
+  }
+  // Emitters with the sh methods: the product with the emission's SH vector, the polygon projected
+  // to order 3 + 4 - 1.
+  const RenderPlan emitters = make_render_plan(SceneFeatureSet{SceneFeature::emitters});
+  for (ShadingMethod method : {ShadingMethod::sh, ShadingMethod::sh_legendre}) {
+    const std::string source = lighting_shader_source(method, 3, kBrdfShDefines, emitters, 4);
+    EXPECT_TRUE(contains(source, "#define SHCLIP_MAX_ORDER 6\n#define SHCLIP_BRDF_ORDER 3\n#define SHCLIP_EMISSION_ORDER 4\n"));
+    const Preprocessed preprocessed = preprocess(source);
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "emission_weighted_basis_integrals(light, point"));
   }
   // Without polygon lights the light loop is left out.
   const Preprocessed no_lights = preprocess(lighting_shader_source(ShadingMethod::ltc, 0, "", make_render_plan({})));

@@ -198,10 +198,10 @@ TEST_F(RenderTool, FeaturesUsageAndSceneErrors) {
   }
 }
 
-// A scene that marks an effect a renderer cannot draw yet (a light with an emission profile: the
-// CPU reference draws it, the OpenGL and Vulkan renderers do not yet) is rejected with "not
-// implemented yet", never rendered without the effect. A shadowing scene is rendered unshadowed
-// with a warning saying so.
+// A scene that marks an effect a method cannot draw yet (a light with an emission profile: drawn by
+// sh, sh-legendre and the reference, not by ltc, arvo, mc or the Vulkan backend) is rejected with
+// "not implemented yet", never rendered without the effect. A shadowing scene is rendered
+// unshadowed with a warning saying so.
 TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   std::string text = file_text(std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf");
   const std::string radiance = "\"radiance\": [";
@@ -210,20 +210,20 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   std::ofstream(path("emitter.gltf")) << text;
   const ToolRun features = run("--features '" + path("emitter.gltf") + "'");
   EXPECT_EQ(features.out, "emitters\ndiffuse\n") << features.err;
-  for (const char* method : {"sh", "ltc"}) {
+  for (const char* method : {"ltc", "arvo", "mc"}) {
     const ToolRun rejected =
         run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
     EXPECT_EQ(rejected.exit_code, 1) << method;
-    EXPECT_NE(rejected.err.find("the scene calls for emitters: not implemented yet in the OpenGL deferred renderer"),
-              std::string::npos)
+    EXPECT_NE(rejected.err.find("the scene calls for emitters: not implemented yet"), std::string::npos)
         << method << ": " << rejected.err;
     EXPECT_FALSE(fs::exists(path("x.exr")));
   }
-  // The CPU reference draws band-limited emitters (host/reference/polygon_light_integral.h).
-  const ToolRun reference =
-      run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --method reference --out '" + path("emitter.exr") + "'");
-  EXPECT_EQ(reference.exit_code, 0) << reference.err;
-  EXPECT_TRUE(fs::exists(path("emitter.exr")));
+  // The sh methods and the reference draw band-limited emitters.
+  for (const char* method : {"sh-legendre", "reference"}) {
+    const ToolRun drawn = run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --order 2 --frames 1 --method " +
+                              method + " --out '" + path("emitter.exr") + "'");
+    EXPECT_EQ(drawn.exit_code, 0) << method << ": " << drawn.err;
+  }
   const ToolRun vulkan =
       run("'" + path("emitter.gltf") + "' --size 8x4 --backend vulkan --method ltc --out '" + path("x.exr") + "'");
   EXPECT_EQ(vulkan.exit_code, 1);

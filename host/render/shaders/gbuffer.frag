@@ -32,6 +32,15 @@ uniform float roughness;
 uniform vec3 specular_f0;
 uniform float phong_exponent;
 #endif
+#if defined(SHCLIP_FEATURE_EMITTERS) && !defined(SHCLIP_RENDER_VULKAN)
+// A band-limited emitter (host/features, OpenGL only): its radiance towards the camera is scaled
+// by its profile sum_l a_l P_l(cos), cos between the light's front normal and the direction to the
+// camera; a count of 0 (surfaces, uniform lights) leaves it alone.
+uniform vec3 camera_position;
+uniform vec3 emitter_normal;
+uniform int emission_profile_count;
+uniform float emission_profile[16];
+#endif
 
 layout(location = 0) out vec4 position_and_kind;
 layout(location = 1) out vec4 normal_and_material;
@@ -46,5 +55,21 @@ void main() {
   position_and_kind = vec4(world_position, float(pixel_kind));
   normal_and_material = vec4(normal, float(material_index));
   diffuse_and_roughness = vec4(diffuse_color, roughness);
+#if defined(SHCLIP_FEATURE_EMITTERS) && !defined(SHCLIP_RENDER_VULKAN)
+  if (emission_profile_count > 0) {
+    // sum_l a_l P_l(x) by the Legendre recurrence P_l = ((2l - 1) x P_(l-1) - (l - 1) P_(l-2)) / l.
+    float x = dot(normalize(camera_position - world_position), emitter_normal);
+    float previous = 1.0, current = x, profile = emission_profile[0];
+    for (int l = 1; l < emission_profile_count; ++l) {
+      if (l > 1) {
+        float next = (float(2 * l - 1) * x * current - float(l - 1) * previous) / float(l);
+        previous = current;
+        current = next;
+      }
+      profile += emission_profile[l] * current;
+    }
+    diffuse_and_roughness.rgb *= profile;
+  }
+#endif
   specular_and_exponent = vec4(specular_f0, phong_exponent);
 }

@@ -18,10 +18,23 @@
 //                               frames 0..k-1, ping-pong); emitters and background as above
 // Emitter pixels get their light's radiance unchanged; background pixels are black.
 // Then the scene's effects (host/features/render_plan.h), each compiled only when defined:
-//   SHCLIP_FEATURE_POLYGON_LIGHTS  the loop over the polygon lights (without it a pixel sees none)
-//   SHCLIP_FEATURE_EMITTERS, SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_MEDIUM, SHCLIP_FEATURE_SHADOWS:
-//                                  not implemented yet (issue 7): each stops the compile with an
-//                                  #error naming it (the renderers reject such scenes earlier)
+//   SHCLIP_FEATURE_POLYGON_LIGHTS  the loop over the polygon lights (without it, or EMITTERS, a
+//                                  pixel sees none)
+//   SHCLIP_FEATURE_EMITTERS        band-limited emitters, for the sh methods under OpenGL, with
+//                                  SHCLIP_BRDF_ORDER N (the BRDF's order), SHCLIP_EMISSION_ORDER M
+//                                  (the profiles' order) and SHCLIP_MAX_ORDER = N + M - 1 (the
+//                                  polygon's projection): each light's emission profile, zonal
+//                                  about its normal, becomes an order-M SH vector e in the shading
+//                                  frame; the integrals of y_k E over the polygon (k < N^2) are
+//                                  sum G(k, i, j) p_i e_j over the triple-product table (host-built,
+//                                  shclip/spherical_harmonic_product.h) with p the polygon's basis
+//                                  integrals, and they replace p in the BRDF table's sum (Belcour
+//                                  et al. 2018, Sec. 5.1: the integrand is the SH product of BRDF
+//                                  and emission)
+//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_MEDIUM, SHCLIP_FEATURE_SHADOWS (and EMITTERS for the
+//                                  other methods): not implemented yet (issue 7): each stops the
+//                                  compile with an #error naming it (the renderers reject such
+//                                  scenes earlier)
 //
 // Written for software drivers (llvmpipe): the light loop runs to a uniform bound with a
 // straight-line body (no return, break or continue inside loops), the vertex loop to the light's
@@ -49,8 +62,8 @@
 #error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC, SHCLIP_RENDER_METHOD_ARVO or SHCLIP_RENDER_METHOD_MC"
 #endif
 
-#if defined(SHCLIP_FEATURE_EMITTERS)
-#error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass (issue 7)"
+#if defined(SHCLIP_FEATURE_EMITTERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
 #endif
 #if defined(SHCLIP_FEATURE_PORTALS)
 #error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass (issue 7)"
@@ -116,6 +129,30 @@ uniform vec3 camera_position;
 
 layout(location = 0) out vec4 color;
 
+#if defined(SHCLIP_FEATURE_EMITTERS)
+// Per light (GlDeferredRenderer packs the same std430 layout, 80 bytes): the front normal and the
+// Legendre coefficients of the emission profile (1, 0, ... for a uniform light).
+struct EmissionProfile {
+  vec4 normal;
+  float legendre[16];
+};
+layout(std430, binding = 2) readonly buffer EmissionProfiles {
+  EmissionProfile emission_profiles[];
+};
+// The non-zero G(k, i, j) = integral of y_k y_i y_j, k < SHCLIP_BRDF_ORDER^2 (result),
+// i < SHCLIP_MAX_ORDER^2 (polygon), j < SHCLIP_EMISSION_ORDER^2 (emission).
+struct TripleProduct {
+  int result_index;
+  int polygon_index;
+  int emission_index;
+  float value;
+};
+layout(std430, binding = 3) readonly buffer TripleProducts {
+  TripleProduct triple_products[];
+};
+uniform int triple_product_count;
+#endif
+
 #if defined(SHCLIP_RENDER_METHOD_MC) && !defined(SHCLIP_RENDER_VULKAN)
 // The mc method's own resources (GlDeferredRenderer::draw_lighting sets them); under Vulkan the
 // three ints are in RenderLightingParameters and the sampler is at binding 8 (above).
@@ -161,6 +198,28 @@ ShclipPolygon light_polygon_in_shading_frame(int light, SurfacePoint point) {
   return shclip_make_polygon(directions, count);
 }
 
+#if defined(SHCLIP_FEATURE_EMITTERS)
+// The integrals over the polygon of y_k E for k < SHCLIP_BRDF_ORDER^2, E the light's emission
+// profile seen from the point: E(w) = sum_l a_l P_l(-w . n) = sum_lm a_l 4 pi / (2l + 1)
+// y_lm(-n) y_lm(w) (the addition theorem), so y_k E = sum G(i, k, j) e_j y_i exactly to order
+// N + M - 1, and its integral is sum G(k, i, j) p_i e_j.
+void emission_weighted_basis_integrals(int light, SurfacePoint point, float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT],
+                                       out float weighted[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  vec3 axis = -shclip_to_shading_frame(point.frame, emission_profiles[light].normal.xyz);
+  float emission[SHCLIP_MAX_COEFFICIENT_COUNT];
+  shclip_evaluate_spherical_harmonics(SHCLIP_EMISSION_ORDER, axis, emission);
+  for (int l = 0; l < SHCLIP_EMISSION_ORDER; ++l) {
+    float factor = emission_profiles[light].legendre[l] * float(SHCLIP_FOUR_PI) / float(2 * l + 1);
+    for (int m = -l; m <= l; ++m) emission[l * (l + 1) + m] *= factor;
+  }
+  for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) weighted[k] = 0.0;
+  for (int t = 0; t < triple_product_count; ++t) {
+    TripleProduct entry = triple_products[t];
+    weighted[entry.result_index] += entry.value * basis_integrals[entry.polygon_index] * emission[entry.emission_index];
+  }
+}
+#endif
+
 // The outgoing radiance towards the viewer from one light (unshadowed), per RGB channel.
 vec3 light_contribution(int light, SurfacePoint point) {
   ShclipPolygon polygon = light_polygon_in_shading_frame(light, point);
@@ -176,10 +235,17 @@ vec3 light_contribution(int light, SurfacePoint point) {
   ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
   float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
   shclip_project_polygon_onto_spherical_harmonics(visible, SHCLIP_MAX_ORDER, basis_integrals);
+#if defined(SHCLIP_FEATURE_EMITTERS)
+  float emission_weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
+  emission_weighted_basis_integrals(light, point, basis_integrals, emission_weighted);
+  vec3 parts = shclip_brdf_sh_integrate_parts(emission_weighted, point.roughness, point.frame.cos_theta_view,
+                                              SHCLIP_BRDF_ORDER);
+#else
   // (integral of A, of B, of C): the cosine-weighted GGX's F0-linear part, its constant part and
   // the Lambert lobe max(0, z) / pi.
   vec3 parts = shclip_brdf_sh_integrate_parts(basis_integrals, point.roughness, point.frame.cos_theta_view,
                                               SHCLIP_MAX_ORDER);
+#endif
   vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
   return above_horizon * facing * radiance * brdf_integral;
 #elif defined(SHCLIP_RENDER_METHOD_LTC)
@@ -227,7 +293,7 @@ void main() {
     point.roughness = diffuse_and_roughness.w;
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
-#if defined(SHCLIP_FEATURE_POLYGON_LIGHTS)
+#if defined(SHCLIP_FEATURE_POLYGON_LIGHTS) || defined(SHCLIP_FEATURE_EMITTERS)
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
 #endif
 #if defined(SHCLIP_RENDER_METHOD_MC)

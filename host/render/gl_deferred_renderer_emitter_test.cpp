@@ -1,0 +1,117 @@
+// Band-limited emitters on the OpenGL deferred renderer's sh methods against the CPU reference
+// (host/reference integrates the profile by quadrature): assets/scenes/diffuse_quad.gltf seen
+// from below the light's plane (so the light's front is in view), its light given a forward
+// emission profile. Without an OpenGL context every test FAILS with the EGL error.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <gtest/gtest.h>
+
+#include "gl_deferred_renderer.h"
+#include "reference_renderer.h"
+#include "render_plan.h"
+#include "render_test_support.h"
+
+namespace shclip::host {
+namespace {
+
+constexpr int kWidth = kTestWidth, kHeight = kTestHeight;
+
+// The diffuse quad scene with the camera 0.8 m up looking along -z (the light, 1.5 m up, faces
+// down: its front is seen), the light's profile `profile` (empty: uniform).
+Scene emitter_scene(const std::vector<double>& profile) {
+  Scene scene = load_test_scene("diffuse_quad.gltf");
+  glm::dmat4 camera_to_world(1.0);
+  camera_to_world[3] = glm::dvec4(0.0, 0.8, 3.5, 1.0);
+  scene.camera = make_perspective_camera("low camera", camera_to_world, 0.9, 0.05, 0.0);
+  scene.lights.at(0).emission_profile = profile;
+  return scene;
+}
+
+struct Comparison {
+  double relative_rmse = 0, max_emitter_error = 0;
+  int surface_pixels = 0, emitter_pixels = 0;
+};
+
+// The image against the reference on the pixels both call surfaces (relative RMSE) and emitters
+// (largest absolute difference).
+Comparison compare(const RgbImage& image, const GpuGBuffer& gpu, const ReferenceRender& reference) {
+  Comparison result;
+  double squared = 0, reference_squared = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x);
+      const bool surface = reference.pixel_kind[pixel] == PixelKind::surface && gpu.kind[pixel] == GpuPixelKind::surface;
+      const bool emitter = reference.pixel_kind[pixel] == PixelKind::emitter && gpu.kind[pixel] == GpuPixelKind::emitter;
+      result.surface_pixels += surface;
+      result.emitter_pixels += emitter;
+      for (int c = 0; c < 3; ++c) {
+        const double difference = image.at(x, y, c) - reference.radiance.at(x, y, c);
+        if (surface) {
+          squared += difference * difference;
+          reference_squared += reference.radiance.at(x, y, c) * reference.radiance.at(x, y, c);
+        }
+        if (emitter) result.max_emitter_error = std::max(result.max_emitter_error, std::abs(difference));
+      }
+    }
+  result.relative_rmse = std::sqrt(squared / reference_squared);
+  return result;
+}
+
+// The sh-legendre error of the emitter scene is the error of the uniform scene's (the BRDF's SH
+// truncation at the order), not more: the product with the emission is exact. And the profile
+// changes the image by far more than that error.
+TEST(GlDeferredRendererEmitters, ShMatchesTheReferenceAsWellAsForAUniformLight) {
+  const std::vector<double> profile = {0.6, 0.9, 0.5};  // >= 0 for cos theta in [0, 1]
+  const Scene uniform = emitter_scene({}), emitter = emitter_scene(profile);
+  EXPECT_TRUE(derive_scene_features(emitter).has(SceneFeature::emitters));
+  std::string error;
+  GpuGBuffer gpu;
+  const std::unique_ptr<GlDeferredRenderer> emitter_renderer = make_test_renderer<GlDeferredRenderer>(emitter, error, &gpu);
+  ASSERT_NE(emitter_renderer, nullptr) << error;
+  const std::unique_ptr<GlDeferredRenderer> uniform_renderer = make_test_renderer<GlDeferredRenderer>(uniform, error);
+  ASSERT_NE(uniform_renderer, nullptr) << error;
+  const ReferenceRender emitter_reference = render_reference(emitter, kWidth, kHeight);
+  const ReferenceRender uniform_reference = render_reference(uniform, kWidth, kHeight);
+  for (const ShadingMethod method : {ShadingMethod::sh_legendre, ShadingMethod::sh}) {
+    const int order = 6;  // the polygon is projected to order 6 + 3 - 1 = 8
+    const GlRenderResult emitter_render = emitter_renderer->render(method, order, 1);
+    const GlRenderResult uniform_render = uniform_renderer->render(method, order, 1);
+    const Comparison emitter_error = compare(emitter_render.radiance, gpu, emitter_reference);
+    const Comparison uniform_error = compare(uniform_render.radiance, gpu, uniform_reference);
+    const Comparison profile_effect = compare(uniform_reference.radiance, gpu, emitter_reference);
+    std::printf("%s order %d: emitter relative RMSE %.3g (uniform light %.3g; the profile changes the image by %.3g), "
+                "max emitter-pixel error %.3g over %d pixels, %d surface pixels\n",
+                shading_method_name(method), order, emitter_error.relative_rmse, uniform_error.relative_rmse,
+                profile_effect.relative_rmse, emitter_error.max_emitter_error, emitter_error.emitter_pixels,
+                emitter_error.surface_pixels);
+    EXPECT_GT(emitter_error.surface_pixels, 500);
+    EXPECT_GT(emitter_error.emitter_pixels, 5);
+    EXPECT_LT(emitter_error.relative_rmse, 2.0 * uniform_error.relative_rmse + 1e-4);
+    EXPECT_GT(profile_effect.relative_rmse, 20.0 * emitter_error.relative_rmse);
+    // Emitter pixels: the radiance times the profile, float against double.
+    EXPECT_LT(emitter_error.max_emitter_error, 1e-5 * 5.0 * 2.0);
+  }
+}
+
+TEST(GlDeferredRendererEmitters, OtherMethodsRejectEmittersAsNotImplementedYet) {
+  std::string error;
+  const std::unique_ptr<GlDeferredRenderer> renderer =
+      make_test_renderer<GlDeferredRenderer>(emitter_scene({1.0, 0.5}), error);
+  ASSERT_NE(renderer, nullptr) << error;
+  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo, ShadingMethod::mc}) {
+    try {
+      renderer->render(method, 2, 1);
+      ADD_FAILURE() << shading_method_name(method) << " rendered an emitter scene";
+    } catch (const NotImplementedYet& rejection) {
+      EXPECT_NE(std::string(rejection.what()).find("not implemented yet"), std::string::npos) << rejection.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shclip::host
