@@ -30,10 +30,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
     "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
-    "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--threads N] [--quiet]
-"
-    "       shclip-render --features SCENE.gltf
-";
+    "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--threads N] [--quiet]\n"
+    "       shclip-render --features SCENE.gltf\n";
 
 constexpr const char* kHelp =
     "\n"
