@@ -34,10 +34,22 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 SUBSET_ORDERS = [1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 28, 32, 36, 40]
 FULL_SETTINGS = {"orders": SUBSET_ORDERS, "min_time": 0.1, "repetitions": 3, "polygons": 500,
                  "sh_orders": list(range(2, 9)), "full_size": "1280x720", "full_size_scene": "room_spheres.gltf",
-                 "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": 720}
+                 "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": None,
+                 "total_budget_s": 1140}
 QUICK_SETTINGS = {"orders": [2, 5, 10, 20], "min_time": 0.01, "repetitions": 2, "polygons": 10,
                   "sh_orders": [2, 5], "full_size": None, "full_size_scene": "room_spheres.gltf",
-                  "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 150}
+                  "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 150,
+                  "total_budget_s": None}
+
+
+def gpu_time_budget(settings, elapsed_s):
+    """Seconds the renderer runs may take: the GPU budget, capped by what is left of the total
+    budget after elapsed_s seconds of measuring (at least 60 s, so that LTC and one sh run are
+    measured); None for no limit."""
+    budgets = [b for b in (settings.get("gpu_budget_s"),) if b is not None]
+    if settings.get("total_budget_s") is not None:
+        budgets.append(max(60.0, settings["total_budget_s"] - elapsed_s))
+    return min(budgets) if budgets else None
 
 
 def last_line(text):
@@ -108,7 +120,10 @@ def main():
     parser.add_argument("--polygons", type=int, help="polygons for the accuracy table")
     parser.add_argument("--frames", type=int, help="frames per renderer run")
     parser.add_argument("--gpu-budget-s", type=float, help="seconds of renderer runs after which the rest are "
-                        "skipped (default 720; --quick 150)")
+                        "skipped (default: what is left of the total budget; --quick 150)")
+    parser.add_argument("--total-budget-s", type=float, help="seconds for the whole command, builds excluded: "
+                        "the renderer runs get what the CPU part left of it (default 1140, 19 min, so that the "
+                        "command stays under 20 minutes with the report; --quick: none)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="build parallelism")
     parser.add_argument("--command-line", help=argparse.SUPPRESS)  # how tools/bench/run was called
     args = parser.parse_args()
@@ -124,6 +139,8 @@ def main():
         settings["frames"] = args.frames
     if args.gpu_budget_s:
         settings["gpu_budget_s"] = args.gpu_budget_s
+    if args.total_budget_s:
+        settings["total_budget_s"] = args.total_budget_s
     build_dir = os.path.abspath(args.build_dir)
     out_dir = os.path.abspath(args.out_dir)
     assets = os.path.join(out_dir, report.REPORT_NAME)
@@ -157,6 +174,7 @@ def main():
         say(f"warning: {build_dir} is a {meta['build_type']} build; timings want Release")
 
     # 2. CPU.
+    measuring_started = time.monotonic()  # the total budget counts from here (builds excluded)
     cpu_json = os.path.join(raw, "cpu_benchmark.json")
     accuracy_text = os.path.join(raw, "accuracy_table.txt")
     bench = os.path.join(build_dir, "tools", "bench", "shclip-bench-cpu")
@@ -189,9 +207,12 @@ def main():
         try:
             say(f"GPU: {renderer} on {len(scenes)} scene(s)")
             meta["load_average_gpu_start"] = machine.load_average()
+            gpu_budget = gpu_time_budget(settings, time.monotonic() - measuring_started)
+            if gpu_budget is not None:
+                say(f"GPU: {gpu_budget:.0f} s of renderer runs at most")
             gpu = measure_gpu.measure(renderer, reference_renderer, scenes, settings["sh_orders"],
                                       settings["full_size"], settings["full_size_scene"], settings["error_size"],
-                                      settings["frames"], work, budget_s=settings["gpu_budget_s"])
+                                      settings["frames"], work, budget_s=gpu_budget)
         finally:
             shutil.rmtree(work, ignore_errors=True)
     else:

@@ -253,5 +253,18 @@ class FakeRenderer(unittest.TestCase):
         self.assertIn("not reached up to order 5", answer["to_ltc_error"])
 
 
+class TimeBudget(unittest.TestCase):
+    """The renderer runs get what the CPU part left of the total budget (run.gpu_time_budget)."""
+
+    def test_the_total_budget_caps_the_renderer_runs(self):
+        import run  # noqa: E402 (tools/bench/accuracy_vs_time/run.py)
+        full = dict(run.FULL_SETTINGS)
+        self.assertEqual(run.gpu_time_budget(full, 490.0), full["total_budget_s"] - 490.0)
+        self.assertEqual(run.gpu_time_budget(full, 5000.0), 60.0)  # at least LTC and one sh run
+        self.assertEqual(run.gpu_time_budget(dict(full, gpu_budget_s=300.0), 100.0), 300.0)
+        self.assertEqual(run.gpu_time_budget(dict(run.QUICK_SETTINGS), 1000.0), run.QUICK_SETTINGS["gpu_budget_s"])
+        self.assertIsNone(run.gpu_time_budget({"gpu_budget_s": None, "total_budget_s": None}, 10.0))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
