@@ -25,7 +25,8 @@ target_compile_options(shclip PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(shclip PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Test support (random polygon sets, the accuracy study): used by tests and tools, not installed.
-add_library(shclip_testing STATIC testing/accuracy_study.cpp testing/stability_cases.cpp)
+add_library(shclip_testing STATIC testing/accuracy_study.cpp testing/stability_cases.cpp testing/baseline_references.cpp
+            testing/baseline_stability.cpp)
 target_include_directories(shclip_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shclip_testing PUBLIC shclip)
 find_package(Threads REQUIRED)
@@ -54,6 +55,8 @@ if(SHCLIP_BUILD_TESTS)
     target_link_libraries(${test_name} PRIVATE shclip GTest::gtest_main)
     gtest_discover_tests(${test_name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endforeach()
+  # The Arvo tests take their ground truth from testing/baseline_references.h.
+  target_link_libraries(arvo_phong_test PRIVATE shclip_testing)
   # LTC: the unit tests read the committed table; the accuracy half (label accuracy) compares LTC
   # with the ground truth on polygon lights.
   set(SHCLIP_LTC_TABLE_DEFINITION SHCLIP_LTC_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/ltc/ggx_ltc_64x64.csv")

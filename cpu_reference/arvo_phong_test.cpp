@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "shclip/errors.h"
-#include "shclip/ground_truth.h"
+#include "testing/baseline_references.h"
+#include "testing/test_geometry.h"
 #include "shclip/horizon_clipping.h"
 #include "shclip/solid_angle.h"
 
@@ -19,94 +20,21 @@ namespace shclip {
 namespace {
 
 using V = Vector3<double>;
-using Long = ground_truth::Direction;
 constexpr double kPi = std::numbers::pi;
 constexpr int kExponents[] = {0, 1, 2, 5, 10, 100, 1000, 10000};
 
-V float_exact(const V& v) { return V(Vector3<float>(v)); }
+using testing::DirectionFrame;
+using testing::float_exact;
 
-// An orthonormal frame (e1, e2, c) about a direction c.
-struct Frame {
-  V c, e1, e2;
-  explicit Frame(const V& direction) : c(normalize(direction)) {
-    const V helper = std::fabs(c.x) < 0.6 ? V(1, 0, 0) : V(0, 1, 0);
-    e1 = normalize(cross(helper, c));
-    e2 = cross(c, e1);
-  }
-  V at(double polar, double azimuth) const {
-    return std::cos(polar) * c + std::sin(polar) * (std::cos(azimuth) * e1 + std::sin(azimuth) * e2);
-  }
-};
-
-// A regular k-gon of angular radius `radius` about the frame's pole, counter-clockwise seen from the
-// centre (decreasing azimuth), with float-exact vertices.
-std::vector<V> regular_polygon(const Frame& frame, int k, double radius) {
+// A regular k-gon of angular radius `radius` about the frame's centre, counter-clockwise seen from
+// the centre, with float-exact vertices.
+std::vector<V> regular_polygon(const DirectionFrame& frame, int k, double radius) {
   std::vector<V> vertices;
-  for (int i = 0; i < k; ++i) vertices.push_back(float_exact(frame.at(radius, 0.3 - 2 * kPi * i / k)));
+  for (const V& v : testing::regular_polygon(frame, radius, k)) vertices.push_back(float_exact(v));
   return vertices;
 }
 
-struct Reference {
-  long double cosine_power = 0, times_cosine = 0;  // integrals of t^n and t^n (N . u)
-  long double error = 0;                            // the quadrature's error estimate (absolute)
-};
-
-// The ground truth: adaptive quadrature in long double of t^n and t^n (N . u), t = r . u, over the
-// polygon clipped to the normal's hemisphere and, for n >= 1, to the lobe's (clipped in double by
-// clip_polygon_to_hemisphere, so that the integrand is smooth on the region); signed as the polygon.
-// The fan apex: the region's centroid, or, for a lobe axis outside the region, the region's vertex
-// of largest t. (With the centroid, a peak of width ~1/(n tan theta) at a vertex shared by two fan
-// triangles can be missed by one of them while both report tiny error estimates: measured, half
-// of the integral lost at n = 7000 on a triangle. With the peak at the apex of every fan triangle,
-// the quadrature resolves it.)
-Reference reference_moments(const std::vector<V>& vertices, const V& normal, const V& axis, int n,
-                            bool apex_at_peak_vertex = false) {
-  SphericalPolygon<double> region = clip_polygon_to_hemisphere(make_spherical_polygon<double>(vertices), normal);
-  if (n > 0 && !region.empty()) region = clip_polygon_to_hemisphere(region, axis);
-  if (region.empty()) return {};
-  std::vector<Long> directions;
-  Long apex(0, 0, 0);
-  for (int i = 0; i < region.size; ++i) {
-    directions.push_back(normalize(Long(region[i])));
-    apex += directions.back();
-  }
-  const bool negative = polygon_solid_angle(region) < 0;
-  if (negative) apex = -apex;
-  if (apex_at_peak_vertex) {
-    int peak = 0;
-    for (int i = 1; i < region.size; ++i)
-      if (dot(directions[i], Long(axis)) > dot(directions[peak], Long(axis))) peak = i;
-    apex = directions[peak];
-  }
-  const Long w = normalize(Long(axis)), v = normalize(Long(normal));  // unit in long double
-  ground_truth::QuadratureOptions options;
-  options.relative_tolerance = 1e-19L;
-  options.max_depth = 24;
-  const auto result = ground_truth::integrate_over_polygon(directions, apex, 2, [&](const Long& u, long double* out) {
-    // t^n = exp(n log(1 - |w - u|^2 / 2)): no rounding of t itself amplified n times near the peak.
-    const Long difference = w - u;
-    const long double half_chord_squared = dot(difference, difference) / 2;
-    const long double power = n == 0 ? 1.0L
-                              : half_chord_squared >= 1 ? 0.0L
-                                                        : std::exp(n * std::log1p(-half_chord_squared));
-    out[0] = power;
-    out[1] = power * dot(v, u);
-  }, options);
-  return {result.values[0], result.values[1], result.error_estimate};
-}
-
-// When the whole lobe lies inside the region (its axis at angular distance delta from the region's
-// boundary, cos(delta)^n < 1e-30), the integrals are those over the lobe's hemisphere: 2 pi / (n+1)
-// and (r . N) 2 pi / (n+2) (the part of N orthogonal to r integrates to zero by symmetry), to
-// within cos(delta)^n. The quadrature's error estimate stalls at ~1e-9 there (a peak of width
-// 1/sqrt(n) in a large region), so these closed forms are the reference instead.
-bool lobe_inside_region(double distance_to_boundary, int n) {
-  return n > 0 && n * std::log(std::cos(distance_to_boundary)) < -70;
-}
-Reference whole_lobe_moments(const V& normal, const V& axis, int n) {
-  const long double two_pi = 2 * std::numbers::pi_v<long double>;
-  return {two_pi / (n + 1), dot(normalize(Long(axis)), normalize(Long(normal))) * two_pi / (n + 2), 0};
-}
+using Reference = testing::PhongLobeReference;
 
 // |value - exact| / |exact|, or over `smallest` (what the precision can represent) where |exact| is
 // below it.
@@ -150,18 +78,12 @@ double LobeConfiguration::polar(double radius, int n) const {
 }
 constexpr LobeConfiguration kLobes[] = {{"toward"}, {"just outside"}, {"sideways"}, {"away"}, {"behind"}};
 
-struct ErrorBound {
-  double float_error, double_error;
-};
-// What the automatic method meets (relative error) against the ground truth, from
-// ArvoPhong.MatchesTheGroundTruth's measured errors with a margin of 2-5: the float bound grows
-// with n as the rounding of the normalised axis (~6e-8) does in t^n (relative n * 6e-8).
-ErrorBound automatic_bound(int n) {
-  return {2e-5 + 2.4e-7 * n, 1e-11 + 1.5e-14 * n};
-}
+// What the automatic method meets against the ground truth (relative error; arvo_phong.h), from
+// this test's measured errors with a margin of 2-5.
+testing::ArvoErrorBound automatic_bound(int n) { return testing::arvo_automatic_error_bound(n); }
 
 TEST(ArvoPhong, MatchesTheGroundTruth) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   const double radius = 0.4;
   int cases = 0;
   for (int k : {3, 8}) {
@@ -175,9 +97,9 @@ TEST(ArvoPhong, MatchesTheGroundTruth) {
           // inradius) and to the horizon.
           const double inradius = std::atan(std::tan(radius) * std::cos(kPi / k));
           const double distance = std::fmin(inradius, std::asin(std::fabs(dot(normalize(axis), normalize(normal)))));
-          const Reference reference = std::string(lobe.name) == "toward" && lobe_inside_region(distance, n)
-                                          ? whole_lobe_moments(normal, axis, n)
-                                          : reference_moments(vertices, normal, axis, n, lobe.polar(radius, n) > radius);
+          const Reference reference = std::string(lobe.name) == "toward" && testing::lobe_inside_region(distance, n)
+                                          ? testing::whole_lobe_phong_reference(normal, axis, n)
+                                          : testing::phong_lobe_reference(vertices, normal, axis, n, lobe.polar(radius, n) > radius);
           const long double normalization = (n + 2) / (2 * std::numbers::pi_v<long double>);
           const long double exact = normalization * reference.times_cosine;
           // The quadrature's own error (its estimate is noise-limited at ~n * 1e-19 of the lobe's
@@ -193,7 +115,7 @@ TEST(ArvoPhong, MatchesTheGroundTruth) {
           const double float_error = relative_error(in_float.brdf_times_cosine, exact, 1e-30L);
           const double double_power_error = relative_error(in_double.cosine_power, reference.cosine_power, 1e-300L);
           const double float_power_error = relative_error(in_float.cosine_power, reference.cosine_power, 1e-30L);
-          const ErrorBound bound = automatic_bound(n);
+          const testing::ArvoErrorBound bound = automatic_bound(n);
           std::printf("%d-gon %-12s n=%-5d exact %10.3Le (+-%.0e)  double %.1e/%.1e (%s)  float %.1e/%.1e (%s)\n",
                       k, lobe.name, n, exact, reference_error, double_error, double_power_error,
                       axial_moment_method_name(in_double.method_used), float_error, float_power_error,
@@ -220,7 +142,7 @@ TEST(ArvoPhong, MatchesTheGroundTruth) {
 // pi (Lambert's formula); n = 1: the single-axis moment is Lambert's formula with the lobe axis as
 // the normal, over the polygon clipped to both hemispheres.
 TEST(ArvoPhong, ExponentsZeroAndOneAreTheSolidAngleAndTheFormFactor) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   for (int k : {3, 8})
     for (double polar : {0.0, 0.5, 1.3, kPi / 2 - 0.2}) {  // the last normal puts the horizon across the polygon
       const auto light = make<double>(regular_polygon(frame, k, 0.4));
@@ -263,7 +185,7 @@ TEST(ArvoPhong, NormalisedBrdfIntegratesToOneOverTheHemisphere) {
 }
 
 TEST(ArvoPhong, ReversalNegatesAndSidednessFollowsTheFacing) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   for (int k : {3, 8})
     for (const LobeConfiguration& lobe : kLobes)
       for (int n : kExponents) {
@@ -292,7 +214,7 @@ TEST(ArvoPhong, ReversalNegatesAndSidednessFollowsTheFacing) {
 }
 
 TEST(ArvoPhong, DirectionsMayHaveAnyLength) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   const auto light = make<double>(regular_polygon(frame, 5, 0.4));
   const V normal = frame.at(0.3, 2.0), axis = frame.at(0.5, 0.7);
   const auto unit = integrate_phong_over_polygon_light(light, normal, axis, 50, LightSidedness::one_sided);
@@ -302,9 +224,9 @@ TEST(ArvoPhong, DirectionsMayHaveAnyLength) {
 }
 
 TEST(ArvoPhong, InvalidInputThrows) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   const auto light = make<double>(regular_polygon(frame, 3, 0.4));
-  const V normal(0, 0, 1), axis = frame.c;
+  const V normal(0, 0, 1), axis = frame.centre;
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const auto phong = [&](const SphericalPolygon<double>& p, V nrm, V r, int n) {
     return integrate_phong_over_polygon_light(p, nrm, r, n, LightSidedness::one_sided);
@@ -336,7 +258,7 @@ TEST(ArvoPhong, InvalidInputThrows) {
   bad.size = -1;
   EXPECT_THROW(phong(bad, normal, axis, 5), InvalidInput);
   // An empty polygon (clipped away) is valid and integrates to 0.
-  const auto nothing = phong(clip_polygon_to_hemisphere(light, -frame.c), normal, axis, 5);
+  const auto nothing = phong(clip_polygon_to_hemisphere(light, -frame.centre), normal, axis, 5);
   EXPECT_EQ(nothing.brdf_times_cosine, 0.0);
   EXPECT_EQ(nothing.cosine_power, 0.0);
 }
@@ -344,7 +266,7 @@ TEST(ArvoPhong, InvalidInputThrows) {
 // Each method on cases where it is accurate agrees with the others, and the automatic choice takes
 // the documented one on either side of each switch.
 TEST(ArvoPhong, MethodsAgreeAndTheAutomaticChoiceFollowsTheDocumentedSwitches) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   const V normal = frame.at(0.2, 2.0);
   const auto light = make<double>(regular_polygon(frame, 6, 0.4));
   const auto above = clip_polygon_to_hemisphere(light, normal);
@@ -395,7 +317,7 @@ TEST(ArvoPhong, MethodsAgreeAndTheAutomaticChoiceFollowsTheDocumentedSwitches) {
 // the ratio printed), which is what the switch to the tail series at T < eps^(1/8) relies on; and
 // the automatic result meets automatic_bound.
 TEST(ArvoPhongStability, WhereTheForwardRecurrenceBreaks) {
-  const Frame frame(V(0.2, 0.3, 1));
+  const DirectionFrame frame(V(0.2, 0.3, 1));
   const double radius = 0.4;
   const std::vector<V> vertices = regular_polygon(frame, 3, radius);
   const V normal = float_exact(frame.at(0.3, 2.0));
@@ -415,7 +337,7 @@ TEST(ArvoPhongStability, WhereTheForwardRecurrenceBreaks) {
                  polars.end());
     for (double polar : polars) {
       const V axis = float_exact(frame.at(polar, 0.3));  // towards vertex 0: polar - radius from it
-      const Reference reference = reference_moments(vertices, normal, axis, n, polar > radius);
+      const Reference reference = testing::phong_lobe_reference(vertices, normal, axis, n, polar > radius);
       const long double exact = (n + 2) / (2 * std::numbers::pi_v<long double>) * reference.times_cosine;
       const double reference_error =
           static_cast<double>(reference.error / std::fmax(std::fabs(reference.times_cosine), 1e-300L));
@@ -451,7 +373,7 @@ TEST(ArvoPhongStability, WhereTheForwardRecurrenceBreaks) {
         const double model = n * epsilon[precision] / t_power;
         if (model < 1) worst_ratio[precision] = std::fmax(worst_ratio[precision], errors[precision][0] / model);
       }
-      const ErrorBound bound = automatic_bound(n);
+      const testing::ArvoErrorBound bound = automatic_bound(n);
       EXPECT_LE(errors[0][1], bound.double_error + 10 * reference_error) << "n=" << n << " polar " << polar;
       if (in_float_range)
         EXPECT_LE(errors[1][1], bound.float_error + 10 * reference_error) << "n=" << n << " polar " << polar;

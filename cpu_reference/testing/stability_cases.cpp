@@ -17,6 +17,7 @@
 #include "shclip/solid_angle.h"
 #include "shclip/spherical_harmonics.h"
 #include "shclip/spherical_polygon.h"
+#include "test_geometry.h"
 
 namespace shclip::testing {
 
@@ -26,48 +27,10 @@ using V = Vector3<double>;
 constexpr double kPi = std::numbers::pi;
 
 // ------------------------------------------------------------------------------------------------
-// Geometry helpers. Every vertex is rounded to float at the end (float_exact), so float and double
-// integrators see the same polygon.
+// Geometry helpers (test_geometry.h). Every vertex is rounded to float at the end (float_exact), so
+// float and double integrators see the same polygon.
 
-V float_exact(const V& v) { return V(Vector3<float>(v)); }
-
-// A right-handed frame (e1, e2, centre) around a unit centre.
-struct Frame {
-  V centre, e1, e2;
-  explicit Frame(const V& c) : centre(normalize(c)) {
-    const V helper = std::fabs(centre.x) < 0.6 ? V(1, 0, 0) : V(0, 1, 0);
-    e1 = normalize(cross(helper, centre));
-    e2 = cross(centre, e1);
-  }
-  // The direction at angle `polar` from the centre, at `azimuth` in the (e1, e2) plane.
-  V at(double polar, double azimuth) const {
-    return std::cos(polar) * centre + std::sin(polar) * (std::cos(azimuth) * e1 + std::sin(azimuth) * e2);
-  }
-};
-
-// A regular polygon of `count` vertices at angular radius `polar` around the frame's centre,
-// counter-clockwise seen from the centre of the sphere (decreasing azimuth).
-std::vector<V> regular_polygon(const Frame& frame, double polar, int count, double start = 0.3) {
-  std::vector<V> vertices;
-  for (int i = 0; i < count; ++i) vertices.push_back(frame.at(polar, start - 2 * kPi * i / count));
-  return vertices;
-}
-
-double signed_solid_angle(const std::vector<V>& vertices) {
-  return polygon_solid_angle(make_spherical_polygon<double>(vertices));
-}
-
-// Reverses a polygon that lies in an open hemisphere if it is clockwise seen from the centre.
-std::vector<V> counter_clockwise(std::vector<V> vertices) {
-  if (signed_solid_angle(vertices) < 0) std::reverse(vertices.begin(), vertices.end());
-  return vertices;
-}
-
-V centroid_direction(const std::vector<V>& vertices) {
-  V sum;
-  for (const V& v : vertices) sum += normalize(v);
-  return normalize(sum);
-}
+using Frame = DirectionFrame;
 
 struct CaseBuilder {
   std::vector<StabilityCase> cases;

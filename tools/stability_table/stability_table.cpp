@@ -1,7 +1,9 @@
 // shclip-stability-table: runs the stability suite (cpu_reference/testing/stability_cases.h) with
 // every CPU integrator, float and double, and the GLSL library compiled as C++, and writes
 // docs/stability.md (readable tables, the targets' pass/fail) and docs/stability.csv (one row per
-// case, integrator, precision and order).
+// case, integrator, precision and order); then the baselines' part (Arvo, LTC:
+// cpu_reference/testing/baseline_stability.h), a section of docs/stability.md and
+// docs/stability-baselines.csv.
 //
 //   shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]
 #include <cmath>
@@ -12,21 +14,17 @@
 #include <string>
 #include <vector>
 
+#include "baseline_report.h"
+#include "glsl_baselines.h"
 #include "glsl_integrators.h"
+#include "report_format.h"
+#include "shclip/ltc.h"
 #include "shclip/polygon_integrator.h"
 #include "testing/stability_cases.h"
 
 namespace {
 
 using namespace shclip::testing;
-
-std::string format_error(double error) {
-  if (std::isinf(error)) return "inf";
-  if (error == 0) return "0";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1e", error);
-  return text;
-}
 
 // The order ranges shown per precision.
 std::vector<int> ranges_for(const std::string& precision) {
@@ -94,8 +92,9 @@ std::string markdown(const StabilitySuite& suite, const std::vector<StabilityTar
          "thin-polygon rules), Legendre by boundary formulas only, the ZHF route unguarded (boundary formulas) and "
          "through the public route (guarded), each in float and double; the GLSL library compiled as C++ (its "
          "own float arithmetic, tests/glsl shim, SHCLIP_MAX_ORDER 24). GLSL on OpenGL and Vulkan is listed "
-         "as not run (it needs a GPU), and the LTC and Arvo baselines (Phong exponents up to 1e4, GGX roughness "
-         "down to 0.01) are not in this suite yet: each is one more StabilityIntegrator (stability_cases.h).\n\n";
+         "as not run (it needs a GPU). The LTC and Arvo baselines (Phong exponents up to 1e4, GGX roughness "
+         "down to 0.01) integrate other functions than the SH basis: their cases, errors and targets are in the "
+         "last section, [Baselines](#baselines-arvos-phong-moments-and-ltc).\n\n";
 
   // Targets.
   out << "## Targets\n\n| target | integrator | result | cases above the target | worst case | its error |\n"
@@ -281,6 +280,8 @@ bool write_file(const std::string& path, const std::string& text) {
 int main(int argc, char** argv) {
   std::string markdown_path = SHCLIP_SOURCE_DIR "/docs/stability.md";
   std::string csv_path = SHCLIP_SOURCE_DIR "/docs/stability.csv";
+  std::string baseline_csv_path = SHCLIP_SOURCE_DIR "/docs/stability-baselines.csv";
+  std::string ltc_table_path = SHCLIP_SOURCE_DIR "/assets/ltc/ggx_ltc_64x64.csv";
   StabilitySuiteOptions options;
   options.show_progress = true;
   std::string case_filter;
@@ -295,16 +296,23 @@ int main(int argc, char** argv) {
     };
     if (flag == "--markdown") markdown_path = value();
     else if (flag == "--csv") csv_path = value();
+    else if (flag == "--baseline-csv") baseline_csv_path = value();
+    else if (flag == "--ltc-table") ltc_table_path = value();
     else if (flag == "--threads") options.threads = std::atoi(value().c_str());
     else if (flag == "--cases") case_filter = value();
     else if (flag == "--help" || flag == "-h") {
       std::printf(
-          "usage: shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]\n"
+          "usage: shclip-stability-table [--markdown FILE] [--csv FILE] [--baseline-csv FILE] [--ltc-table FILE]\n"
+          "                              [--threads T] [--cases SUBSTRING]\n"
           "Runs the numerical stability suite: every named hard case (cpu_reference/testing/stability_cases.h)\n"
           "against the ground truth, with every CPU integrator (Legendre and ZHF, float and double, the public\n"
           "route and boundary formulas only) at orders 1..40 (double) and 1..24 (float), and the GLSL library\n"
           "compiled as C++. Writes a Markdown report (default %s/docs/stability.md) and a CSV of every\n"
-          "case/integrator/precision/order (default %s/docs/stability.csv). Progress goes to stderr.\n"
+          "case/integrator/precision/order (default %s/docs/stability.csv). Then the baselines (Arvo's Phong\n"
+          "moments, n up to 1e4, and LTC, roughness down to 0.01: cpu_reference/testing/baseline_stability.h),\n"
+          "a section of the report and their own CSV. Progress goes to stderr.\n"
+          "  --baseline-csv FILE the baselines' CSV (default docs/stability-baselines.csv)\n"
+          "  --ltc-table FILE   the LTC table the baselines look up (default assets/ltc/ggx_ltc_64x64.csv)\n"
           "  --threads T        worker threads (default: one per hardware thread)\n"
           "  --cases SUBSTRING  only the cases whose name contains SUBSTRING (for quick looks)\n",
           SHCLIP_SOURCE_DIR, SHCLIP_SOURCE_DIR);
@@ -321,12 +329,29 @@ int main(int argc, char** argv) {
   const StabilitySuite suite = run_stability_suite(stability_cases(), std::move(integrators), options);
   const std::vector<StabilityTarget> targets =
       stability_targets(glsl_as_cpp_available() ? kGlslAsCppLegendreName : "");
-  if (!write_file(markdown_path, markdown(suite, targets)) || !write_file(csv_path, csv(suite))) {
-    std::fprintf(stderr, "shclip-stability-table: cannot write %s or %s\n", markdown_path.c_str(), csv_path.c_str());
+  std::fprintf(stderr, "shclip-stability-table: the baselines (Arvo, LTC)\n");
+  std::vector<BaselineIntegrator> baseline_integrators = cpu_baseline_integrators();
+  for (BaselineIntegrator& integrator : glsl_baseline_integrators()) baseline_integrators.push_back(std::move(integrator));
+  BaselineSuite baselines;
+  try {
+    baselines = run_baseline_suite(baseline_cases(shclip::load_ltc_table(ltc_table_path)),
+                                   std::move(baseline_integrators), options.threads);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "shclip-stability-table: %s\n", error.what());
     return 1;
   }
-  std::fprintf(stderr, "shclip-stability-table: %zu cases in %.1f s; wrote %s and %s\n", suite.cases.size(),
-               suite.seconds, markdown_path.c_str(), csv_path.c_str());
+  if (!write_file(markdown_path, markdown(suite, targets) + "\n" + baseline_markdown(baselines)) ||
+      !write_file(csv_path, csv(suite)) || !write_file(baseline_csv_path, baseline_csv(baselines))) {
+    std::fprintf(stderr, "shclip-stability-table: cannot write %s, %s or %s\n", markdown_path.c_str(),
+                 csv_path.c_str(), baseline_csv_path.c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "shclip-stability-table: %zu cases in %.1f s and %zu baseline cases in %.1f s; wrote %s, %s and %s\n",
+               suite.cases.size(), suite.seconds, baselines.cases.size(), baselines.seconds, markdown_path.c_str(),
+               csv_path.c_str(), baseline_csv_path.c_str());
+  for (const BaselineTargetOutcome& o : evaluate_baseline_targets(baselines))
+    std::fprintf(stderr, "  %s %s: %s: %s\n", o.integrator->name.c_str(), o.integrator->precision.c_str(),
+                 o.description.c_str(), o.met ? "met" : "NOT MET");
   for (const TargetOutcome& o : evaluate_targets(suite, targets))
     std::fprintf(stderr, "  %s (%s %s): %s (worst %s: %.2g)\n", o.target->description.c_str(),
                  o.target->integrator.c_str(), o.target->precision.c_str(), o.met ? "met" : "NOT MET",

@@ -65,11 +65,26 @@
 // 1.0e-3 at n = 10^4. The float figures grow like n eps because the normalised axis and vertices
 // are rounded: t carries ~eps, t^n ~n eps. Results below the smallest normal number (1e-38 float,
 // 1e-308 double) underflow to 0.
-// Known limits (not guarded): a region whose N . u is small everywhere (a light just above the
-// horizon) cancels in the double-axis moment as Lambert's formula does (~eps / (r cos theta)); a
-// tiny polygon too large for the rule in double ((N + 4) r > 6.4) keeps the ~eps / r boundary
-// loss; a concave region clipped into pieces may overestimate t_max through its horizon edges
-// (then the forward recurrence may be chosen where the tail series would be better).
+// Known limits (not guarded), with the worst relative errors of `automatic` that the stability
+// suite's baseline part measures (docs/stability.md, "Baselines"; exponents 1..10^4):
+//   - a region whose N . u is small everywhere (a light just above the horizon) cancels in the
+//     double-axis moment as Lambert's formula does (~eps / (r cos theta)): a quad 1e-3..3e-3 rad
+//     above the horizon, 6.0e-2 in float, 1.6e-10 in double;
+//   - a thin region (a sliver of width w) cancels in every boundary sum (edge terms ~L, result
+//     ~L w), as the SH integrator's boundary formulas do: ~eps / w, times the growth with n; a
+//     0.5 rad x 1e-5 rad sliver, 0.15 in float and 1.7e-9 in double (n = 10^4, axis just outside);
+//   - a small region cut by the lobe's horizon, where t is tiny everywhere: a 1e-8 sr triangle with
+//     the lobe's horizon through it, 1.6e-4 in float (n = 1; the value is 5.9e-14) and 1.2e-8 in
+//     double (n = 10; the value is 3.3e-51);
+//   - a tiny polygon too large for the rule in double ((N + 4) r > 6.4) keeps the ~eps / r
+//     boundary loss;
+//   - a concave region clipped into pieces may overestimate t_max through its horizon edges (then
+//     the forward recurrence may be chosen where the tail series would be better).
+// Outside these, the same suite's worst cases are 9.5e-4 in float (a 0.4 rad triangle, n = 10^4,
+// the axis just outside) and 9.6e-9 in double (an 8-gon across the horizon, n = 10^4, the axis 4
+// lobe widths outside; the ground truth's own error estimate there is 3e-8, so that figure is the
+// reference's as much as the route's; the next worst in double is 4.9e-12). Arvo's forward recurrence alone, unguarded, exceeds 1e-2
+// on 26 of its 150 cases in double and 74 in float (up to 1e+283 relative).
 // Cost: the forward recurrence n steps per edge; the tail series, by construction, about 9 n at
 // most: on an edge summed upwards n + 2M steps, M ~ ln(eps) / (2 ln t_max) < 4 n when T < eps^(1/8),
 // on one summed downwards n + ln(eps) / ln(p / c) < 9 n; the cubature 36 parts^2 nodes per fan

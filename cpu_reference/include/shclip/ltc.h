@@ -29,6 +29,20 @@
 // includes normal incidence (i = 0) exactly; the floors keep the end cells non-degenerate (alpha
 // = 0 is a mirror, cos = 0 a view along the surface). A lookup at (r, cos theta) interpolates
 // bilinearly in (r, s); outside the floors it uses the end cells.
+//
+// Numerical accuracy of the integral of D over a polygon (integrate_ltc_distribution_over_polygon;
+// measured by the stability suite's baseline part, docs/stability.md, "Baselines": roughness 0.01
+// to 1, cos theta_view 1 to 1e-3, polygons from 1e-8 sr and 1e-5 rad slivers to nearly a
+// hemisphere). Lambert's edge formula on the transformed polygon M^-1 P sums terms whose
+// magnitudes, over the result, are its cancellation C; where M^-1 P lies close to the horizon (a
+// light near the horizon or on the view's side at low roughness) C is large: 6.3e10 for a quad
+// 1e-3 rad above the horizon at roughness 0.01 and normal incidence, whose integral is 2.0e-12.
+// The relative error stays below 512 eps C in float and double (measured worst: 265 eps C in
+// float, on a 1e-8 sr triangle at the mirror direction, cos theta_view = 0.5, roughness 0.01; 199
+// eps C in double), so it is small wherever C is: <= 8.1e-5 in float wherever C < 10. Where C is
+// huge the relative error reaches 1 in float (that quad: the float result has no correct digit)
+// and 2.1e-6 in double, while the absolute error, ~eps times the edge terms, stays far below
+// anything visible (there 2e-12). No case gives NaN or Inf.
 #pragma once
 
 #include <string>
