@@ -49,6 +49,7 @@ if(SHCLIP_BUILD_TESTS)
     ggx_brdf_test
     ltc_test
     spherical_harmonic_product_test
+    compensated_arithmetic_test
   )
   foreach(test_name IN LISTS SHCLIP_UNIT_TESTS)
     add_executable(${test_name} ${test_name}.cpp)
@@ -73,9 +74,4 @@ if(SHCLIP_BUILD_TESTS)
   add_executable(zhf_papers_code_test zhf_papers_code_test.cpp)
   target_link_libraries(zhf_papers_code_test PRIVATE shclip GTest::gtest_main)
   gtest_discover_tests(zhf_papers_code_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
-  add_executable(zhf_papers_code_known_gap_test zhf_papers_code_test.cpp)
-  target_compile_definitions(zhf_papers_code_known_gap_test PRIVATE SHCLIP_KNOWN_GAP)
-  target_link_libraries(zhf_papers_code_known_gap_test PRIVATE shclip GTest::gtest_main)
-  gtest_discover_tests(zhf_papers_code_known_gap_test TEST_PREFIX "KnownGap." PROPERTIES LABELS known-gap
-                       DISCOVERY_TIMEOUT 60)
 endif()

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <type_traits>
 
 #include "shclip/horizon_clipping.h"
 
@@ -11,6 +12,8 @@
 #include "shclip/small_polygon_cubature.h"
 #include "shclip/solid_angle.h"
 #include "shclip/zonal_integrals.h"
+
+#include "compensated_arithmetic.h"
 
 namespace shclip {
 
@@ -28,9 +31,9 @@ template <typename Real>
 int max_stable_order(IntegrationMethod method) {
   if (method == IntegrationMethod::legendre) return kMaxOrder;
   // Measured by the stability suite (docs/stability.md): the ZHF error on the cases that are not
-  // tiny or thin crosses 1e-10 (double) between orders 17 and 18, and 1e-4 (float) at 10 or 11
-  // depending on the compiler's rounding (polygon_integrator.h).
-  return sizeof(Real) >= sizeof(double) ? 17 : 9;
+  // tiny or thin crosses 1e-10 (double) between orders 17 and 18, and 1e-4 (float, with its
+  // compensated moments) between 28 and 29, so 27 keeps an order of margin (polygon_integrator.h).
+  return sizeof(Real) >= sizeof(double) ? 17 : 27;
 }
 
 template <typename Real>
@@ -143,12 +146,22 @@ ZonalHarmonicExpansion<Real>::ZonalHarmonicExpansion(int order, std::span<const 
   }
   // ZHF route: S_l = sum_k p_lk tau_k, so the weight of tau_k(w_d) is sum_l W_ld p_lk: the
   // precomputed product f^T A P of Belcour et al. (2018), Algorithm 1.
-  monomial_weights_.assign(static_cast<size_t>(order) * lobe_count, Real(0));
+  // Summed in long double and split into a high and a low part (the float route takes both: see
+  // compensated_cosine_power_integrals).
+  std::vector<long double> monomial_weights(static_cast<size_t>(order) * lobe_count, 0.0L);
   for (int band = 0; band < order; ++band) {
     const Real* p = legendre_monomial_coefficients<Real>(band);
+    const Real* p_low = legendre_monomial_coefficients_low<Real>(band);
     for (int k = 0; k <= band; ++k)
       for (int d = 0; d < lobe_count; ++d)
-        monomial_weights_[k * lobe_count + d] += p[k] * zonal_weights_[band * lobe_count + d];
+        monomial_weights[k * lobe_count + d] +=
+            (static_cast<long double>(p[k]) + p_low[k]) * zonal_weights_[band * lobe_count + d];
+  }
+  monomial_weights_.resize(monomial_weights.size());
+  monomial_weights_low_.resize(monomial_weights.size());
+  for (size_t i = 0; i < monomial_weights.size(); ++i) {
+    monomial_weights_[i] = static_cast<Real>(monomial_weights[i]);
+    monomial_weights_low_[i] = static_cast<Real>(monomial_weights[i] - monomial_weights_[i]);
   }
 }
 
@@ -181,6 +194,21 @@ Real ZonalHarmonicExpansion<Real>::integrate_unguarded(const SphericalPolygon<Re
   Real integrals[kMaxOrder * kLanes];
   const std::vector<Real>& weights =
       method == IntegrationMethod::legendre ? zonal_weights_ : monomial_weights_;
+  if constexpr (std::is_same_v<Real, float>) {
+    if (method == IntegrationMethod::zonal_harmonic_factorization) {
+      // Float ZHF: moments and weights as pairs (compensated_cosine_power_integrals), summed in pairs.
+      float integrals_low[kMaxOrder * kLanes];
+      compensated_cosine_power_integrals(edges, solid_angle, lobes, lobe_count, order_, integrals, integrals_low, kLanes);
+      compensated::Pair<float> sum;
+      for (int row = 0; row < order_; ++row)
+        for (int d = 0; d < lobe_count; ++d) {
+          const int w = row * lobe_count + d, i = row * kLanes + d;
+          sum = compensated::add(sum, compensated::multiply(compensated::Pair<float>{weights[w], monomial_weights_low_[w]},
+                                                            compensated::Pair<float>{integrals[i], integrals_low[i]}));
+        }
+      return sum.high + sum.low;
+    }
+  }
   if (method == IntegrationMethod::legendre)
     zonal_integrals_legendre(edges, solid_angle, lobes, lobe_count, order_, integrals, kLanes);
   else

@@ -1,8 +1,7 @@
 // The paper's integrator (ZHF + axial moments) against the paper's own code, on the case
-// ../shared/numerics.md measured that code on. Built twice: as zhf_papers_code_test (label
-// accuracy: every order where the target is met) and, with SHCLIP_KNOWN_GAP, as
-// zhf_papers_code_known_gap_test (label known-gap: the orders where it is not, asserting the figure
-// reached).
+// ../shared/numerics.md measured that code on (label accuracy). In float the moments are kept in
+// compensated arithmetic (zonal_integrals.h, compensated_cosine_power_integrals): with plain float
+// moments this route reached 2.0e-4 at order 11 here, 5x the paper code's 3.9e-5.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,11 +36,10 @@ TEST(Accuracy, ZonalHarmonicFactorisationIsAtLeastAsAccurateAsThePapersCode) {
       [](const ground_truth::Direction& u, long double* values) { evaluate_spherical_harmonics(31, u, values); });
   const double omega = static_cast<double>(reference.values[0] * std::sqrt(4 * std::numbers::pi_v<long double>));
   EXPECT_NEAR(omega, 0.28, 0.03);
-  // float_bound: the paper code's figure, or, where shclip does not reach it yet (known-gap build),
-  // the figure shclip reached, with the paper's target alongside.
-  struct Bound { int order; double float_error, double_error; double float_reached; };
-  const Bound papers_code[] = {{6, 8.5e-7, 6e-15, -1}, {11, 3.9e-5, 7e-12, 2.1e-4}, {16, 8e-3, 3e-10, -1},
-                               {19, 0.30, -1, -1}, {21, 0.45, 4e-9, -1}, {31, -1, 2e-4, -1}};
+  // The paper code's figures (-1: not measured there).
+  struct Bound { int order; double float_error, double_error; };
+  const Bound papers_code[] = {{6, 8.5e-7, 6e-15}, {11, 3.9e-5, 7e-12}, {16, 8e-3, 3e-10},
+                               {19, 0.30, -1}, {21, 0.45, 4e-9}, {31, -1, 2e-4}};
   const auto polygon_double = make_spherical_polygon<double>(vertices);
   std::vector<Vector3<float>> float_vertices;
   for (const auto& v : vertices) float_vertices.push_back(Vector3<float>(v));
@@ -62,15 +60,8 @@ TEST(Accuracy, ZonalHarmonicFactorisationIsAtLeastAsAccurateAsThePapersCode) {
     }
     std::printf("order %d: zhf double %.2g (paper's code %.2g), zhf float %.2g (paper's code %.2g)\n",
                 bound.order, error_double / omega, bound.double_error, error_float / omega, bound.float_error);
-#ifdef SHCLIP_KNOWN_GAP
-    // Known gap: in float at order 11 this ZHF reaches 2.0e-4, 5x less accurate than the paper's
-    // code (target: the paper's figure, 3.9e-5). Asserts the figure reached.
-    if (bound.float_reached > 0) EXPECT_LE(error_float / omega, bound.float_reached) << bound.order;
-#else
     if (bound.double_error > 0) EXPECT_LE(error_double / omega, bound.double_error) << bound.order;
-    if (bound.float_error > 0 && bound.float_reached < 0)
-      EXPECT_LE(error_float / omega, bound.float_error) << bound.order;
-#endif
+    if (bound.float_error > 0) EXPECT_LE(error_float / omega, bound.float_error) << bound.order;
   }
 }
 

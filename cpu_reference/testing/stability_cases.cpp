@@ -349,7 +349,7 @@ StabilityIntegrator cpu_integrator(const std::string& name, IntegrationMethod me
   StabilityIntegrator integrator;
   integrator.name = name;
   integrator.precision = sizeof(Real) == sizeof(float) ? "float" : "double";
-  integrator.max_order = sizeof(Real) == sizeof(float) ? kStabilityMaxOrderFloat : kStabilityMaxOrderDouble;
+  integrator.max_order = sizeof(Real) == sizeof(float) ? kStabilityMaxOrderCppFloat : kStabilityMaxOrderDouble;
   integrator.evaluate = [method, route](const StabilityCase& c, int order, double* values) {
     const SphericalPolygon<Real> polygon = case_polygon<Real>(c);
     if (c.lobe) {

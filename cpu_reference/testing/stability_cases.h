@@ -38,9 +38,11 @@
 
 namespace shclip::testing {
 
-// The largest order measured in double, and in float (the GLSL library's generated-table limit).
+// The largest order measured in double, in float by the GLSL library (its generated-table limit),
+// and in float by the C++ reference (its own limit, as in double).
 inline constexpr int kStabilityMaxOrderDouble = 40;
 inline constexpr int kStabilityMaxOrderFloat = 24;
+inline constexpr int kStabilityMaxOrderCppFloat = 40;
 
 struct StabilityLobe {
   LobeShape<double> shape;  // clamped_cosine, phong (integer exponent) or henyey_greenstein
@@ -63,7 +65,7 @@ struct StabilityCase {
   bool thin_sliver = false;
   // The region has zero area: the error is absolute.
   bool zero_area = false;
-  // Orders min_order .. max (40 in double, 24 in float) apply.
+  // Orders min_order .. max (40 in double and in the C++ float integrators, 24 in the GLSL ones) apply.
   int min_order = 1;
   // A lobe case (integrate_zonal_lobe_over_polygon) instead of a projection case.
   std::optional<StabilityLobe> lobe;

@@ -37,3 +37,41 @@ vec2 shclip_compensated_add(vec2 sum, float x) {
   return vec2(t, sum.y + correction);
 }
 #endif
+
+// Compensated (float-float) pairs: a value carried as x + y of a vec2, about twice the digits of a
+// float (port of cpu_reference/compensated_arithmetic.h; the "sloppy" double-word forms of Joldes,
+// Muller & Popescu 2017). The zonal integrals of the ZHF route keep their cosine-power moments in
+// them (zonal_integrals_axial_moments.glsl).
+#ifndef SHCLIP_PAIR_ARITHMETIC
+#define SHCLIP_PAIR_ARITHMETIC
+vec2 shclip_pair_add(vec2 x, vec2 y) {
+  vec2 sum = shclip_two_sum(x.x, y.x);
+  SHCLIP_PRECISE float low = sum.y + (x.y + y.y);
+  return shclip_two_sum(sum.x, low);
+}
+vec2 shclip_pair_multiply(vec2 x, vec2 y) {
+  vec2 product = shclip_two_product(x.x, y.x);
+  SHCLIP_PRECISE float low = product.y + (x.x * y.y + x.y * y.x);
+  return shclip_two_sum(product.x, low);
+}
+vec2 shclip_pair_scale(vec2 x, float y) {
+  vec2 product = shclip_two_product(x.x, y);
+  SHCLIP_PRECISE float low = product.y + x.y * y;
+  return shclip_two_sum(product.x, low);
+}
+// x / divisor for a positive integer divisor (exact in float): the remainder x.x - q divisor is
+// exact (q divisor = p + e exactly, and x.x - p is exact by Sterbenz's lemma, q being x.x / divisor
+// rounded).
+vec2 shclip_pair_divide(vec2 x, int divisor) {
+  float d = float(divisor);
+  SHCLIP_PRECISE float quotient = x.x / d;
+  vec2 product = shclip_two_product(quotient, d);
+  SHCLIP_PRECISE float remainder = (x.x - product.x) - product.y;
+  SHCLIP_PRECISE float low = (remainder + x.y) / d;
+  return shclip_two_sum(quotient, low);
+}
+vec2 shclip_pair_dot(vec3 a, vec3 b) {
+  vec2 sum = shclip_pair_add(shclip_two_product(a.x, b.x), shclip_two_product(a.y, b.y));
+  return shclip_pair_add(sum, shclip_two_product(a.z, b.z));
+}
+#endif

@@ -32,4 +32,9 @@ float shclip_zonal_to_spherical_harmonic_matrix_entry(int band, int row, int d) 
 float shclip_legendre_monomial_coefficient(int band, int k) {
   return shclip_legendre_monomial_coefficients[SHCLIP_LEGENDRE_MONOMIAL_OFFSET(band) + k];
 }
+// p_lk and its rounding error (the exact rational to ~eps^2), for compensated sums.
+vec2 shclip_legendre_monomial_coefficient_pair(int band, int k) {
+  int index = SHCLIP_LEGENDRE_MONOMIAL_OFFSET(band) + k;
+  return vec2(shclip_legendre_monomial_coefficients[index], shclip_legendre_monomial_coefficients_low[index]);
+}
 #endif

@@ -17,7 +17,9 @@ using uint = unsigned;
 struct vec2 {
   float x = 0, y = 0;
   vec2() = default;
+  explicit vec2(float s) : x(s), y(s) {}
   vec2(float x_, float y_) : x(x_), y(y_) {}
+  vec2 operator-() const { return {-x, -y}; }
 };
 
 struct vec3 {

@@ -114,12 +114,18 @@ std::string write_zhf_tables(int max_order) {
          "// 2018, Eq. 10), band l starting at SHCLIP_LEGENDRE_MONOMIAL_OFFSET(l) = l (l+1) / 2, entry k.\n"
          "#define SHCLIP_LEGENDRE_MONOMIAL_OFFSET(band) ((band) * ((band) + 1) / 2)\n"
          "const float shclip_legendre_monomial_coefficients[SHCLIP_LEGENDRE_MONOMIAL_OFFSET(SHCLIP_MAX_ORDER)] = {\n";
-  for (int band = 0; band < max_order; ++band) {
-    const float* p = shclip::legendre_monomial_coefficients<float>(band);
-    out << "#if SHCLIP_MAX_ORDER > " << band << "\n  // band " << band << "\n";
-    write_floats(out, p, band + 1);
-    out << "#endif\n";
-  }
+  // One band-sized run of floats per band, each behind its SHCLIP_MAX_ORDER guard.
+  const auto write_per_band = [&](const float* (*band_values)(int)) {
+    for (int band = 0; band < max_order; ++band) {
+      out << "#if SHCLIP_MAX_ORDER > " << band << "\n  // band " << band << "\n";
+      write_floats(out, band_values(band), band + 1);
+      out << "#endif\n";
+    }
+  };
+  write_per_band(shclip::legendre_monomial_coefficients<float>);
+  out << "};\n\n// Their rounding errors (p + low = the exact rational to ~eps^2), for compensated sums.\n"
+         "const float shclip_legendre_monomial_coefficients_low[SHCLIP_LEGENDRE_MONOMIAL_OFFSET(SHCLIP_MAX_ORDER)] = {\n";
+  write_per_band(shclip::legendre_monomial_coefficients_low<float>);
   out << "};\n\n#endif  // SHCLIP_GENERATED_ZHF_TABLES\n";
   return out.str();
 }

@@ -104,7 +104,9 @@ int main(int argc, char** argv) {
           "both integrators in float and double. error = |value - ground truth| / solid angle;\n"
           "time = median over the repetitions of one integral with the SH-to-zonal conversion cached.\n"
           "zhf is the ZHF route itself at every order; the library's public functions use Legendre\n"
-          "instead above max_stable_order (9 in float, 17 in double), where the table shows zhf break.\n");
+          "instead above max_stable_order (%d in float, %d in double), where the table shows zhf break.\n",
+          shclip::max_stable_order<float>(shclip::IntegrationMethod::zonal_harmonic_factorization),
+          shclip::max_stable_order<double>(shclip::IntegrationMethod::zonal_harmonic_factorization));
       return 0;
     } else {
       std::fprintf(stderr, "shclip-sample-table: unknown or incomplete option %s (see --help)\n", flag.c_str());

@@ -28,7 +28,7 @@ using namespace shclip::testing;
 
 // The order ranges shown per precision.
 std::vector<int> ranges_for(const std::string& precision) {
-  return precision == "double" ? std::vector<int>{16, 30, 40} : std::vector<int>{16, 24};
+  return precision == "double" ? std::vector<int>{16, 30, 40} : std::vector<int>{16, 24, 40};
 }
 
 // The bound a target puts on this integrator for this case at orders <= its max order, if any.
@@ -201,9 +201,11 @@ std::string markdown(const StabilitySuite& suite, const std::vector<StabilityTar
          "falls back to Legendre above `max_stable_order` (polygon_integrator.h: ";
   out << shclip::max_stable_order<double>(shclip::IntegrationMethod::zonal_harmonic_factorization) << " in double, "
       << shclip::max_stable_order<float>(shclip::IntegrationMethod::zonal_harmonic_factorization)
-      << " in float): the last order before the ZHF column exceeds 1e-10 (double) or 1e-4 (float), with one "
-         "order of margin in float, where the crossing moves with the compiler's rounding (order 10 with Clang, "
-         "11 with GCC's vectorised kernels).\n\n| order |";
+      << " in float): the last order before the ZHF column exceeds 1e-10 (double), or, in float, the order "
+         "before the last one within 1e-4 (one order of margin). In float the C++ route keeps its cosine-power "
+         "moments in compensated (float-float) arithmetic (zonal_integrals.h), which is why it stays within 1e-4 "
+         "to order 28; the GLSL port (column `glsl as c++, zhf`) computes them in plain float and crosses 1e-4 "
+         "at order 10.\n\n| order |";
   std::vector<size_t> run;
   for (size_t i = 0; i < suite.integrators.size(); ++i)
     if (suite.integrators[i].not_run_reason.empty()) run.push_back(i);
@@ -306,7 +308,7 @@ int main(int argc, char** argv) {
           "                              [--threads T] [--cases SUBSTRING]\n"
           "Runs the numerical stability suite: every named hard case (cpu_reference/testing/stability_cases.h)\n"
           "against the ground truth, with every CPU integrator (Legendre and ZHF, float and double, the public\n"
-          "route and boundary formulas only) at orders 1..40 (double) and 1..24 (float), and the GLSL library\n"
+          "route and boundary formulas only) at orders 1..40 (float and double), and the GLSL library (1..24)\n"
           "compiled as C++. Writes a Markdown report (default %s/docs/stability.md) and a CSV of every\n"
           "case/integrator/precision/order (default %s/docs/stability.csv). Then the baselines (Arvo's Phong\n"
           "moments, n up to 1e4, and LTC, roughness down to 0.01: cpu_reference/testing/baseline_stability.h),\n"

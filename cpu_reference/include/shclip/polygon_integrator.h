@@ -47,10 +47,11 @@ std::optional<IntegrationMethod> parse_integration_method(std::string_view name)
 // (error over the solid angle <= 1e-10 in double, <= 1e-4 in float) on polygons that are not tiny
 // or thin, as measured by the stability suite (docs/stability.md, per-order table; the test
 // stability_test checks the limit and that the error crosses the target within two orders above
-// it): kMaxOrder for Legendre; for ZHF 17 in double (5e-11 there, 1.5e-10 to 1.7e-10 at 18) and 9
-// in float (3.4e-5 there; at 10 it is 5.9e-5 with GCC's kernels and 1.1e-4 with Clang's, so 10 is
-// not safe). (On tiny polygons ZHF, which has no small-polygon rule, fails at any order in float;
-// the README's accuracy table.)
+// it): kMaxOrder for Legendre; for ZHF 17 in double (5e-11 there, 1.5e-10 to 1.7e-10 at 18) and 27
+// in float (7.6e-6 there, 7.3e-5 at 28, 1.4e-4 at 29: one order of margin; the float route keeps its
+// moments in compensated arithmetic, zonal_integrals.h, without which it crossed 1e-4 at order 10).
+// (On tiny polygons ZHF, which has no small-polygon rule, fails at any order in float; the README's
+// accuracy table.)
 template <typename Real>
 int max_stable_order(IntegrationMethod method);
 
@@ -99,6 +100,7 @@ class ZonalHarmonicExpansion {
   std::vector<Real> coefficients_;     // the SH vector itself (for the small-polygon rule)
   std::vector<Real> zonal_weights_;    // [l * lobe_count + d]: weight of S_l(w_d)
   std::vector<Real> monomial_weights_; // [k * lobe_count + d]: weight of tau_k(w_d) (ZHF route)
+  std::vector<Real> monomial_weights_low_;  // their rounding errors (the float ZHF route uses both)
 };
 
 // The integral over the polygon of one zonal lobe with the given shape around `axis` (any non-zero

@@ -60,8 +60,19 @@ void cosine_power_integrals(const PolygonEdges<Real>& edges, Real solid_angle,
                             const Vector3<Real>* lobe_directions, int lobe_count, int power_count,
                             Real* moments, int stride);
 
+// The same in compensated (float-float) arithmetic: tau_k = moments[k * stride + d] +
+// moments_low[k * stride + d] to ~eps^2 of the boundary terms (several times the time of the plain
+// float kernel). zonal_integrals_axial_moments<float> and the float ZHF route of
+// ZonalHarmonicExpansion use it (zonal_integrals_axial_moments.cpp says why).
+void compensated_cosine_power_integrals(const PolygonEdges<float>& edges, float solid_angle,
+                                        const Vector3<float>* lobe_directions, int lobe_count, int power_count,
+                                        float* moments, float* moments_low, int stride);
+
 // Monomial coefficients of the Legendre polynomials: P_l(t) = sum_k p[l][k] t^k, l, k < kMaxOrder.
 template <typename Real>
 const Real* legendre_monomial_coefficients(int band);
+// Their rounding errors: p[l][k] + low[l][k] equals the exact rational to ~eps^2 relative.
+template <typename Real>
+const Real* legendre_monomial_coefficients_low(int band);
 
 }  // namespace shclip

@@ -107,7 +107,7 @@ def cpu_section(cpu_rows, cpu_reason, accuracy_rows, accuracy_summary, accuracy_
         if "cpu_time" in charts:
             lines += [f"![time per integral vs N^2]({relative(charts['cpu_time'], report_dir)})", ""]
         lines += ["Cells marked **+** are runs in which the public API's ZHF guard substituted Legendre "
-                  "(above max_stable_order: 9 in float, 17 in double), labelled `ZHF guard: Legendre` by the "
+                  "(above `max_stable_order`, polygon_integrator.h), labelled `ZHF guard: Legendre` by the "
                   "benchmark; they time Legendre, not ZHF, and are drawn as crosses, not on the ZHF lines. "
                   "The `cached` ZHF case times the ZHF route itself at every order. Cells marked * timed the "
                   "small-polygon rule.", ""]
