@@ -58,6 +58,7 @@ SceneFeatureSet deferred_renderer_features() {
 SceneFeatureSet reference_renderer_features() {
   SceneFeatureSet features = deferred_renderer_features();
   features.add(SceneFeature::emitters);
+  features.add(SceneFeature::medium);
   return features;
 }
 

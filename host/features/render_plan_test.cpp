@@ -61,11 +61,14 @@ TEST(RenderPlan, TheDeferredRenderersRejectEffectsTheyCannotDrawYet) {
   }
 }
 
-TEST(RenderPlan, TheReferenceDrawsEmittersButNotPortalsOrMedia) {
+TEST(RenderPlan, TheReferenceDrawsEmittersAndMediaButNotPortals) {
   const RenderPlan plan = make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::diffuse},
                                              reference_renderer_features(), "the reference");
   EXPECT_EQ(plan.shader_defines, (std::vector<std::string>{"SHCLIP_FEATURE_EMITTERS"}));
-  EXPECT_THROW(make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::medium},
+  const RenderPlan medium = make_renderer_plan(SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::medium},
+                                               reference_renderer_features(), "the reference");
+  EXPECT_TRUE(medium.has_pass(RenderPass::ray_march));
+  EXPECT_THROW(make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::portals},
                                   reference_renderer_features(), "the reference"),
                NotImplementedYet);
   EXPECT_FALSE(deferred_renderer_features().has(SceneFeature::emitters));

@@ -38,6 +38,8 @@ TEST(SceneFeatures, AssetScenes) {
   // One metallic plane (no Lambert albedo), nothing above it but the light.
   EXPECT_EQ(features_of("glossy_plane.gltf"), "polygon-lights\nglossy\n");
   EXPECT_EQ(features_of("diffuse_quad.gltf"), "polygon-lights\ndiffuse\n");
+  // diffuse_quad in Henyey-Greenstein fog (SHCLIP_medium).
+  EXPECT_EQ(features_of("fog_quad.gltf"), "polygon-lights\nmedium\ndiffuse\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

@@ -7,7 +7,7 @@ if(NOT TARGET shclip_host_raycast OR NOT TARGET shclip_host_image)
 endif()
 
 shclip_add_host_library(shclip_host_reference
-  polygon_light_integral.cpp emitter_visibility.cpp parallel_rows.cpp reference_renderer.cpp render_progress.cpp
+  polygon_light_integral.cpp emitter_visibility.cpp medium_scattering.cpp parallel_rows.cpp reference_renderer.cpp render_progress.cpp
   render_size.cpp)
 add_library(shclip::host_reference ALIAS shclip_host_reference)
 target_link_libraries(shclip_host_reference PUBLIC shclip_host_raycast shclip_host_image shclip_host_features)
@@ -17,7 +17,7 @@ target_compile_options(shclip-render-reference PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(shclip-render-reference PRIVATE shclip_host_reference)
 
 shclip_add_host_unit_tests(shclip_host_reference
-  polygon_light_integral_test emitter_visibility_test parallel_rows_test reference_renderer_test
+  polygon_light_integral_test emitter_visibility_test medium_scattering_test parallel_rows_test reference_renderer_test
   render_progress_test render_reference_tool_test)
 if(TARGET render_reference_tool_test)
   # The tool test runs the built binary.

@@ -9,6 +9,7 @@
 
 #include "camera_rays.h"
 #include "emitter_visibility.h"
+#include "medium_scattering.h"
 #include "parallel_rows.h"
 #include "render_plan.h"
 #include "scene_effects.h"
@@ -62,8 +63,10 @@ LightIntegral shade_surface_pixel(const Scene& scene, const GBuffer& gbuffer, st
   LightIntegral sum;
   for (const PolygonLight& light : scene.lights) {
     const LightIntegral integral = integrate_polygon_light(light, point, quadrature);
-    sum.radiance += integral.radiance;
-    sum.error_estimate += integral.error_estimate;
+    // In a medium, the light reaching the point is attenuated as at the polygon centre.
+    const double transmittance = scene.medium ? light_transmittance_at_centre(*scene.medium, light, point.position) : 1.0;
+    sum.radiance += transmittance * integral.radiance;
+    sum.error_estimate += transmittance * integral.error_estimate;
     sum.integrand_evaluations += integral.integrand_evaluations;
   }
   return sum;
@@ -81,6 +84,7 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
   make_renderer_plan(derive_scene_features(scene), reference_renderer_features(), "the CPU reference renderer");
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
+  const AxisAlignedBox region = medium_region(scene);
 
   ReferenceRender render;
   render.radiance = RgbImage(gbuffer.width, gbuffer.height);
@@ -97,7 +101,10 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
           gbuffer.hit[pixel] ? static_cast<double>(gbuffer.distance[pixel]) : std::numeric_limits<double>::infinity();
       glm::dvec3 radiance(0.0);
       const Ray ray = rays.ray_through_pixel(x, y);
-      if (const auto emitter = nearest_visible_emitter(scene.lights, ray, surface_distance)) {
+      double end_distance = surface_distance;  // where the eye ray stops, in metres
+      const auto emitter = nearest_visible_emitter(scene.lights, ray, surface_distance);
+      if (emitter) end_distance = emitter->t * glm::length(ray.direction);
+      if (emitter) {
         const PolygonLight& light = scene.lights[static_cast<std::size_t>(emitter->light_index)];
         radiance = light.radiance;
         // A band-limited emitter's radiance towards the camera (-ray direction).
@@ -114,6 +121,20 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
         render.error_estimate[pixel] = static_cast<float>(shading.error_estimate);
         evaluations[pixel] = shading.integrand_evaluations;
         render.integrand_evaluations[pixel] = static_cast<float>(shading.integrand_evaluations);
+      }
+      if (scene.medium) {
+        // The medium (medium_scattering.h): the radiance attenuated along the eye ray's part inside
+        // the medium's region, plus what that part scatters towards the camera.
+        const glm::dvec3 direction = glm::normalize(ray.direction);
+        if (const auto segment = ray_segment_in_box(region, ray.origin, direction, end_distance)) {
+          radiance *= std::exp(-scene.medium->extinction * (segment->exit - segment->enter));
+          const InscatteredRadiance scattered =
+              inscattered_radiance(scene, *scene.medium, ray.origin, direction, *segment, options.medium);
+          radiance += scattered.radiance;
+          render.error_estimate[pixel] += static_cast<float>(scattered.error_estimate);
+          evaluations[pixel] += scattered.integrand_evaluations;
+          render.integrand_evaluations[pixel] = static_cast<float>(evaluations[pixel]);
+        }
       }
       for (int c = 0; c < 3; ++c) render.radiance.at(x, y, c) = static_cast<float>(radiance[c]);
     }
@@ -143,6 +164,8 @@ FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GB
                                                     const ReferenceRender& render, int pixel_count,
                                                     const ground_truth::QuadratureOptions& finer, int thread_count,
                                                     ReferenceBrdf brdf) {
+  if (scene.medium)
+    throw InvalidInput("the check against the finer quadrature covers scenes without a medium only");
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, brdf);
   std::vector<std::size_t> surface;
   std::size_t worst = 0;

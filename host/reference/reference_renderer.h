@@ -8,7 +8,11 @@
 //     normal's hemisphere, radiance * f(v, l) * cos(theta_l) integrated over it by adaptive
 //     quadrature in long double, f the shared BRDF of the pixel's material. No shadows: every
 //     light reaches every point on its lit side;
-//   - a ray that hits nothing gives 0 (black background).
+//   - a ray that hits nothing gives 0 (black background);
+//   - in a scene with a medium (medium_scattering.h), each light's contribution to a surface is
+//     attenuated by the transmittance from the light's centre, every pixel's radiance by the
+//     transmittance along the eye ray's part inside the medium's region (up to the surface or the
+//     light it sees, or to the region's exit), and the in-scattering of that part is added.
 // Each pixel's error estimate is the sum over its lights of the quadrature's estimates (a bound
 // on |error| of each of its channels, in radiance units); emitter and background pixels have 0.
 //
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "gbuffer.h"
+#include "medium_scattering.h"
 #include "polygon_light_integral.h"
 #include "rgb_image.h"
 #include "scene.h"
@@ -33,11 +38,14 @@ struct ReferenceRenderOptions {
   int thread_count = 2;  // std::thread workers (the calling thread is one); <= 0: all cores
   // The BRDF integrated (polygon_light_integral.h): the shared GGX one, or Phong for `arvo`.
   ReferenceBrdf brdf = ReferenceBrdf::ggx;
+  // A scene with a medium (medium_scattering.h): the quadrature along the eye rays.
+  MediumQuadratureOptions medium;
   // Called after each finished row with (rows finished, total rows), from the worker threads but
   // never concurrently and with a rising count; may be empty (RenderProgressPrinter fits).
   std::function<void(int, int)> progress;
 };
 
+// In a medium a background pixel (a ray that hits nothing) has the in-scattering of its ray.
 enum class PixelKind : std::uint8_t { background, surface, emitter };
 
 struct ReferenceRender {
@@ -56,8 +64,8 @@ struct ReferenceRender {
 // Shades a G-buffer of the scene (render_gbuffer of the same scene and size). Throws InvalidInput
 // for a material that a pixel uses and the reference cannot integrate (roughness 0, see
 // reference_brdf_material), or a G-buffer whose arrays do not match its size or the scene, and
-// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (emitters,
-// portals, a medium); shadows are not drawn (the image is unshadowed by definition).
+// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (portals);
+// shadows are not drawn (the image is unshadowed by definition).
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options = {});
 // The same, ray casting the G-buffer first (with options.thread_count threads).
 ReferenceRender render_reference(const Scene& scene, int width, int height, const ReferenceRenderOptions& options = {});
@@ -81,6 +89,7 @@ struct FinerQuadratureCheck {
 // Recomputes pixel_count surface pixels of the render (evenly spaced in raster order among the
 // surface pixels, and the one with the largest relative error estimate) with the finer options,
 // on thread_count threads. gbuffer and options.quadrature must be those the render was made with.
+// Throws InvalidInput for a scene with a medium (the check covers the surface integrals alone).
 FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GBuffer& gbuffer,
                                                     const ReferenceRender& render, int pixel_count,
                                                     const ground_truth::QuadratureOptions& finer = finer_quadrature_options(),

@@ -9,7 +9,8 @@ endif()
 
 # Debian's tinygltf is a shared library with the implementation compiled in: never define
 # TINYGLTF_IMPLEMENTATION here.
-shclip_add_host_library(shclip_host_scene material.cpp polygon_light.cpp scene_effects.cpp camera.cpp scene.cpp gltf_scene_loader.cpp)
+shclip_add_host_library(shclip_host_scene material.cpp polygon_light.cpp scene_effects.cpp camera.cpp scene.cpp gltf_scene_loader.cpp
+  medium_region.cpp)
 add_library(shclip::host_scene ALIAS shclip_host_scene)
 target_link_libraries(shclip_host_scene PUBLIC shclip glm::glm PRIVATE TinyGLTF::TinyGLTF)
 

@@ -17,6 +17,9 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
   diffuse_quad.gltf    the smallest scene: one quad light over a plane of a diffuse-only material
                        (roughness 1, not metallic): no occluder, no glossy material, no effect beyond
                        polygon lights (host/features: its features are polygon-lights and diffuse).
+  fog_quad.gltf        diffuse_quad's quad light and floor filled with a homogeneous
+                       Henyey-Greenstein fog (SHCLIP_medium: extinction 0.15 / m, albedo 0.8, g = 0.5),
+                       the camera looking past the light (features: polygon-lights, medium, diffuse).
 
 Python 3 standard library only. Coordinates are rounded to 6 decimals before they are stored, so
 the files do not depend on the last bit of the platform's sin and cos.
@@ -385,15 +388,31 @@ def glossy_plane():
     return writer.text()
 
 
-def diffuse_quad():
+def quad_light_over_matte_floor():
+    """A 1 m x 1 m quad light 1.5 m over an 8 m x 8 m matte floor (no camera yet)."""
     writer = GltfWriter()
     writer.add_geometry("plane", quad_mesh([-4.0, 0.0, 4.0], [8.0, 0.0, 0.0], [0.0, 0.0, -8.0]))
     writer.add_mesh_node("diffuse_plane", "plane", writer.add_material("matte", (0.7, 0.7, 0.7), 0.0, 1.0))
-    # 1 m x 1 m, 1.5 m up, facing down: counter-clockwise seen from below.
+    # Facing down: counter-clockwise seen from below.
     quad = [[-0.5, 0.0, -0.5], [0.5, 0.0, -0.5], [0.5, 0.0, 0.5], [-0.5, 0.0, 0.5]]
     assert newell_normal(quad)[1] < 0
     writer.add_light("quad_light", quad, [5.0, 5.0, 5.0], translation=[0.0, 1.5, 0.0])
+    return writer
+
+
+def diffuse_quad():
+    writer = quad_light_over_matte_floor()
     writer.add_camera([0.0, 2.0, 4.0], [0.0, 0.0, 0.0], 45.0)
+    return writer.text()
+
+
+def fog_quad():
+    writer = quad_light_over_matte_floor()
+    # The medium (host/scene/README.md): forward scattering, so the fog glows most towards the light.
+    writer.gltf["extensionsUsed"].append("SHCLIP_medium")
+    writer.gltf["extensions"] = {"SHCLIP_medium": {"extinction": 0.15, "albedo": [0.8, 0.8, 0.8],
+                                                   "phase": {"type": "henyey-greenstein", "g": 0.5}}}
+    writer.add_camera([0.0, 1.0, 3.5], [0.0, 0.8, 0.0], 50.0)
     return writer.text()
 
 
@@ -402,6 +421,7 @@ SCENES = {
     "polygon_lights.gltf": polygon_lights,
     "glossy_plane.gltf": glossy_plane,
     "diffuse_quad.gltf": diffuse_quad,
+    "fog_quad.gltf": fog_quad,
 }
 
 
