@@ -39,6 +39,7 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer.frag kRende
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/full_screen_triangle.vert kRenderFullScreenTriangleSource
                          render_shader_sources)
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRenderLightingFragmentSource render_shader_sources)
+shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/ray_march.frag kRenderRayMarchFragmentSource render_shader_sources)
 
 shclip_add_host_library(shclip_host_render
   shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp lighting_shader_variant.cpp gl_deferred_renderer.cpp
@@ -67,7 +68,7 @@ if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test
-                    gl_deferred_renderer_emitter_test render_tool_test)
+                    gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test render_tool_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
@@ -17,6 +19,7 @@
 #include "render_scene_data.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
+#include "shclip/zonal_lobes.h"
 
 // The shaders of host/render/shaders/, includes resolved at build time (CMakeLists.txt).
 namespace shclip::gpu {
@@ -47,6 +50,14 @@ std::string float_literal(double value) {
 
 }  // namespace
 
+int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver) {
+  if (!cpu_driver || light_count <= 0) return std::max(1, requested);
+  // Half of the CPU drivers' 65535 loop iterations (gpu::cpu_driver_loop_budget with one integration).
+  const long long budget = gpu::cpu_driver_loop_budget(1);
+  const long long per_step = static_cast<long long>(light_count) * (max_vertices * (order + 10) + 2 * order + 32);
+  return static_cast<int>(std::max(1LL, std::min<long long>(requested, budget / per_step)));
+}
+
 double GlRenderResult::median_frame_milliseconds() const {
   std::vector<double> values;
   for (const GlFrameTimes& frame : frames) values.push_back(frame.frame_milliseconds);
@@ -74,6 +85,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   // The OpenGL renderer also draws band-limited emitters (with the sh methods).
   SceneFeatureSet drawn = deferred_renderer_features();
   drawn.add(SceneFeature::emitters);
+  drawn.add(SceneFeature::medium);  // with the sh methods (render)
   plan_ = make_renderer_plan(derive_scene_features(scene), drawn, "the OpenGL deferred renderer");
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
@@ -182,6 +194,10 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   make_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
   make_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
   make_target(monte_carlo_history_texture_, GL_RGBA32F, GL_RGBA);
+  if (plan_.features.has(SceneFeature::medium)) {
+    make_target(medium_texture_, GL_RGBA32F, GL_RGBA);
+    medium_region_ = medium_region(scene);
+  }
   gl.BindTexture(GL_TEXTURE_2D, 0);
 
   gl.GenFramebuffers(1, &gbuffer_framebuffer_);
@@ -200,6 +216,13 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, radiance_texture_, 0);
   if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("the OpenGL lighting framebuffer is incomplete");
+  if (medium_texture_) {
+    gl.GenFramebuffers(1, &medium_framebuffer_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, medium_framebuffer_);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, medium_texture_, 0);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("the OpenGL ray-march framebuffer is incomplete");
+  }
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 
   gl.GenVertexArrays(1, &empty_vertex_array_);
@@ -223,6 +246,9 @@ GlDeferredRenderer::~GlDeferredRenderer() {
       gl.DeleteBuffers(1, &mesh.index_buffer);
     }
   for (const auto& [key, program] : lighting_programs_) gl.DeleteProgram(program);
+  for (const auto& [key, program] : ray_march_programs_) gl.DeleteProgram(program);
+  if (medium_framebuffer_) gl.DeleteFramebuffers(1, &medium_framebuffer_);
+  if (medium_texture_) gl.DeleteTextures(1, &medium_texture_);
   if (gbuffer_program_) gl.DeleteProgram(gbuffer_program_);
   if (gbuffer_framebuffer_) gl.DeleteFramebuffers(1, &gbuffer_framebuffer_);
   if (lighting_framebuffer_) gl.DeleteFramebuffers(1, &lighting_framebuffer_);
@@ -285,6 +311,72 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
     triple_product_buffers_[order] = {buffer, static_cast<int>(table.size())};
   }
   return program;
+}
+
+unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds) {
+  const auto key = std::make_tuple(method, order, steps);
+  if (const auto found = ray_march_programs_.find(key); found != ray_march_programs_.end()) return found->second;
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  // The small-polygon rule's budget on a CPU driver is shared by steps x lights integrations.
+  const int integrations = std::max(1, steps * static_cast<int>(scene_.lights.size()));
+  const unsigned program = context_->build_program(
+      {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
+       {GL_FRAGMENT_SHADER,
+        ray_march_shader_source(method, order, gpu::driver_defines(context_->description(), integrations))}},
+      error);
+  if (!program)
+    throw std::runtime_error(std::string("the ray-march shader (") + shading_method_name(method) + ", order " +
+                             std::to_string(order) + "): " + error);
+  compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ray_march_programs_.emplace(key, program);
+  return program;
+}
+
+void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps) {
+  const gpu::GlFunctions& gl = context_->gl();
+  const HomogeneousMedium& medium = *scene_.medium;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, medium_framebuffer_);
+  gl.Viewport(0, 0, width_, height_);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.UseProgram(program);
+  const auto location = [&](const char* name) { return gl.GetUniformLocation(program, name); };
+  gl.Uniform1i(location("light_count"), static_cast<GLint>(scene_.lights.size()));
+  const glm::dvec3 eye = scene_.camera.position();
+  gl.Uniform3f(location("camera_position"), static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z));
+  const double aspect = static_cast<double>(width_) / height_;
+  const glm::mat4 inverse_view_projection(
+      glm::inverse(scene_.camera.opengl_projection_matrix(aspect) * scene_.camera.view_matrix()));
+  gl.UniformMatrix4fv(location("inverse_view_projection"), 1, GL_FALSE, &inverse_view_projection[0][0]);
+  gl.Uniform1f(location("viewport_width"), static_cast<float>(width_));
+  gl.Uniform1f(location("viewport_height"), static_cast<float>(height_));
+  gl.Uniform1f(location("medium_extinction"), static_cast<float>(medium.extinction));
+  const glm::dvec3 scattering = medium.albedo * medium.extinction;
+  gl.Uniform3f(location("medium_scattering"), static_cast<float>(scattering.x), static_cast<float>(scattering.y),
+               static_cast<float>(scattering.z));
+  const glm::vec3 lower(medium_region_.lower), upper(medium_region_.upper);
+  gl.Uniform3f(location("medium_region_lower"), lower.x, lower.y, lower.z);
+  gl.Uniform3f(location("medium_region_upper"), upper.x, upper.y, upper.z);
+  gl.Uniform1i(location("medium_march_steps"), steps);
+  // w_l = c_l sqrt((2l+1)/(4 pi)): the phase lobe's zonal coefficients (shclip/zonal_lobes.h, in
+  // double), rounded once.
+  std::vector<double> coefficients(static_cast<std::size_t>(order));
+  zonal_lobe_coefficients(phase_lobe_shape(medium), order, coefficients.data());
+  std::vector<float> weights(coefficients.size());
+  for (int l = 0; l < order; ++l)
+    weights[static_cast<std::size_t>(l)] = static_cast<float>(
+        coefficients[static_cast<std::size_t>(l)] * std::sqrt((2.0 * l + 1.0) / (4.0 * 3.14159265358979323846)));
+  gl.Uniform1fv(location("phase_weights"), static_cast<GLsizei>(weights.size()), weights.data());
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, gbuffer_textures_[0]);
+  gl.ActiveTexture(GL_TEXTURE7);
+  gl.BindTexture(GL_TEXTURE_2D, radiance_texture_);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
+  gl.BindVertexArray(empty_vertex_array_);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.BindVertexArray(0);
 }
 
 void GlDeferredRenderer::draw_gbuffer() {
@@ -386,6 +478,9 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_frame_index"), monte_carlo_frame);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_samples_per_frame"), monte_carlo_samples_per_frame_);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_first_frame"), monte_carlo_first_frame_);
+  // The medium's extinction (location -1, a no-op, without SHCLIP_FEATURE_MEDIUM).
+  gl.Uniform1f(gl.GetUniformLocation(program, "medium_extinction"),
+               scene_.medium ? static_cast<float>(scene_.medium->extinction) : 0.0f);
   gl.ActiveTexture(GL_TEXTURE6);
   gl.BindTexture(GL_TEXTURE_2D, monte_carlo_history_texture_);
   gl.ActiveTexture(GL_TEXTURE0);
@@ -420,7 +515,7 @@ std::vector<float> read_rgba_rows_top_down(const gpu::GlFunctions& gl, GLenum at
 
 RgbImage GlDeferredRenderer::read_radiance() {
   const gpu::GlFunctions& gl = context_->gl();
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, lighting_framebuffer_);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, medium_framebuffer_ ? medium_framebuffer_ : lighting_framebuffer_);
   const std::vector<float> rgba = read_rgba_rows_top_down(gl, GL_COLOR_ATTACHMENT0, width_, height_);
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   RgbImage image(width_, height_);
@@ -435,16 +530,34 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
                             " method (band-limited emitters are drawn by sh and sh-legendre)");
+  const bool medium = plan_.features.has(SceneFeature::medium);
+  if (medium && !shading_method_uses_order(method))
+    throw NotImplementedYet(std::string("the scene calls for medium: not implemented yet in the OpenGL deferred "
+                                        "renderer's ") + shading_method_name(method) +
+                            " method (a medium is drawn by sh and sh-legendre)");
   current_order_ = order;
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();
   GlRenderResult result;
-  const bool new_variant = !lighting_programs_.count({method, shading_method_uses_order(method) ? order : 0});
+  bool new_variant = !lighting_programs_.count({method, shading_method_uses_order(method) ? order : 0});
   const unsigned program = lighting_program(method, order, result.compile_seconds);
+  unsigned march_program = 0;
+  int march_steps = 0;
+  if (medium) {
+    int max_vertices = 3;
+    for (const PolygonLight& light : scene_.lights)
+      max_vertices = std::max(max_vertices, static_cast<int>(light.vertices.size()));
+    march_steps = medium_march_steps_for_driver(medium_march_steps_, static_cast<int>(scene_.lights.size()),
+                                                max_vertices, order, gpu::is_cpu_driver(context_->description()));
+    last_medium_march_steps_ = march_steps;
+    new_variant = new_variant || !ray_march_programs_.count({method, order, march_steps});
+    march_program = ray_march_program(method, order, march_steps, result.compile_seconds);
+  }
   if (new_variant) {  // untimed: a driver may finish compiling at the first draw
     const auto start = std::chrono::steady_clock::now();
     draw_gbuffer();
     draw_lighting(program);
+    if (medium) draw_ray_march(march_program, order, march_steps);
     gl.Finish();
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -462,6 +575,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     gl.BeginQuery(GL_TIME_ELAPSED, queries_[2]);
     draw_lighting(program, frame);
     gl.EndQuery(GL_TIME_ELAPSED);
+    if (medium) draw_ray_march(march_program, order, march_steps);
     gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.Finish();
     GLuint64 frame_start = 0, frame_end = 0, lighting = 0;
@@ -487,6 +601,11 @@ void GlDeferredRenderer::set_monte_carlo_samples_per_frame(int samples) {
 void GlDeferredRenderer::set_monte_carlo_first_frame(int first_frame) {
   if (first_frame < 0) throw InvalidInput("Monte Carlo first frame " + std::to_string(first_frame) + " (at least 0)");
   monte_carlo_first_frame_ = first_frame;
+}
+
+void GlDeferredRenderer::set_medium_march_steps(int steps) {
+  if (steps < 1) throw InvalidInput("medium march steps " + std::to_string(steps) + " (at least 1)");
+  medium_march_steps_ = steps;
 }
 
 void GlDeferredRenderer::update_lights() {

@@ -19,6 +19,13 @@
 // Each (method, order) is a compile-time variant of the lighting shader (#defines, with the
 // scene's feature #defines from its render plan: lighting_shader_variant.h), compiled on first use
 // and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
+// A scene with a medium (host/scene: SHCLIP_medium) adds
+//   3. a ray-march pass (shaders/ray_march.frag, sh and sh-legendre only): per pixel, the lighting
+//      pass's radiance attenuated along the eye ray's part in the medium's region plus the single
+//      scattering of the lights along it, by a midpoint rule of medium_march_steps() steps, the
+//      phase lobe integrated over each light's polygon at the render's SH order; the lighting
+//      pass then attenuates each light's contribution from its centre (host/reference/README.md,
+//      "The medium").
 // Times come from GL timer queries (GL_TIME_ELAPSED around the lighting pass, GL_TIMESTAMP
 // counters around the whole frame) and from the CPU clock around each frame (glFinish included).
 #pragma once
@@ -26,10 +33,12 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "gl_context.h"
+#include "medium_region.h"
 #include "render_plan.h"
 #include "rgb_image.h"
 #include "scene.h"
@@ -40,6 +49,15 @@ namespace shclip::host {
 // Orders the SH methods accept: 1 to the BRDF table's order.
 inline constexpr int kMinimumShOrder = 1;
 inline constexpr int kMaximumShOrder = 16;
+
+// The ray-march pass's steps along each eye ray (a midpoint rule, deterministic).
+inline constexpr int kDefaultMediumMarchSteps = 64;
+
+// The steps a render takes: `requested`, and on a CPU driver (whose loop counter stops every loop
+// of an invocation after 65535 iterations, glsl/README.md) at most as many as keep the march's
+// estimated loop iterations, light_count x (max_vertices x (order + 10) + 2 order + 32) a step, within
+// half of it (the other half is the small-polygon rule's budget); at least 1.
+int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver);
 
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
@@ -57,7 +75,7 @@ struct GpuGBuffer {
 };
 
 struct GlFrameTimes {
-  double frame_milliseconds = 0;     // GPU: G-buffer + lighting (GL_TIMESTAMP counters)
+  double frame_milliseconds = 0;     // GPU: G-buffer + lighting (+ ray-march) (GL_TIMESTAMP counters)
   double lighting_milliseconds = 0;  // GPU: the lighting pass (GL_TIME_ELAPSED)
   double wall_milliseconds = 0;      // CPU clock: draw calls to glFinish
 };
@@ -103,11 +121,17 @@ class GlDeferredRenderer {
   // render uses first_frame + k. Renders whose frame ranges do not overlap are independent.
   void set_monte_carlo_first_frame(int first_frame);
 
+  // A scene with a medium: the ray-march pass's requested steps (>= 1, else InvalidInput; default
+  // kDefaultMediumMarchSteps), and those the last render took (medium_march_steps_for_driver).
+  void set_medium_march_steps(int steps);
+  int medium_march_steps() const { return medium_march_steps_; }
+  int last_medium_march_steps() const { return last_medium_march_steps_; }
+
   // Runs the G-buffer pass alone and reads it back.
   GpuGBuffer render_gbuffer();
 
   // Re-uploads the scene's lights to the lighting pass (the interactive demo, host/demo, edits
-  // their radiance). Materials and the camera are read from the scene at every frame and need no
+  // their radiance). Materials, the camera and the medium's values are read from the scene at every frame and need no
   // call; the lights' geometry and count must not change (InvalidInput if the count did).
   void update_lights();
 
@@ -121,6 +145,8 @@ class GlDeferredRenderer {
   void draw_gbuffer();
   // monte_carlo_frame: the mc frame index (the other methods ignore it).
   void draw_lighting(unsigned program, int monte_carlo_frame = 0);
+  unsigned ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds);
+  void draw_ray_march(unsigned program, int order, int steps);
   RgbImage read_radiance();
 
   std::unique_ptr<gpu::GlContext> context_;
@@ -140,6 +166,11 @@ class GlDeferredRenderer {
   unsigned empty_vertex_array_ = 0;
   unsigned queries_[3] = {0, 0, 0};  // frame start, frame end (timestamps), lighting (elapsed)
   std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
+  // The medium (plan_ has medium): the ray-march target and its programs per (method, order, steps).
+  unsigned medium_framebuffer_ = 0, medium_texture_ = 0;
+  std::map<std::tuple<ShadingMethod, int, int>, unsigned> ray_march_programs_;
+  int medium_march_steps_ = kDefaultMediumMarchSteps, last_medium_march_steps_ = 0;
+  AxisAlignedBox medium_region_;
   RenderPlan plan_;              // the scene's features: the lighting shader's feature #defines
   // Band-limited emitters (plan_ has emitters): the profiles' order M, the per-light profiles
   // (lighting.frag's EmissionProfile), and per SH order the triple-product table and its length.

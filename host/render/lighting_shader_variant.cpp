@@ -5,6 +5,7 @@
 // shaders/lighting.frag, includes resolved at build time (CMakeLists.txt).
 namespace shclip::gpu {
 extern const char kRenderLightingFragmentSource[];
+extern const char kRenderRayMarchFragmentSource[];
 }  // namespace shclip::gpu
 
 namespace shclip::host {
@@ -35,6 +36,13 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
                                    const RenderPlan& plan, int emission_order) {
   return gpu::insert_after_version(gpu::kRenderLightingFragmentSource,
                                    lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order));
+}
+
+std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines) {
+  const std::string integrator =
+      method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n";
+  return gpu::insert_after_version(gpu::kRenderRayMarchFragmentSource,
+                                   "#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" + integrator + driver_defines);
 }
 
 }  // namespace shclip::host

@@ -77,15 +77,19 @@ TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) 
     // The light loop is compiled in; no code of another effect is.
     EXPECT_TRUE(contains(preprocessed.output, "light_contribution(light, point)"));
     EXPECT_FALSE(contains(preprocessed.output, "emission_weighted_basis_integrals"));
+    EXPECT_FALSE(contains(preprocessed.output, "medium_light_transmittance"));
+    EXPECT_FALSE(contains(preprocessed.output, "medium_extinction"));
+    // ... and no ray-march pass runs.
+    EXPECT_FALSE(plan.has_pass(RenderPass::ray_march));
     for (const char* absent : {"emitters", "portals", "participating media", "shadows"})
       EXPECT_FALSE(contains(preprocessed.output, absent)) << absent;
   }
 }
 
 TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
-  // Today the code of the portals, the medium and shadows is an #error naming each (lighting.frag),
-  // as is that of emitters for methods other than sh: the variant that asks for it stops there.
-  for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::medium, SceneFeature::shadows}) {
+  // Today the code of the portals and shadows is an #error naming each (lighting.frag), as is that
+  // of emitters for methods other than sh: the variant that asks for it stops there.
+  for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::shadows}) {
     SCOPED_TRACE(scene_feature_name(feature));
     const RenderPlan plan = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, feature});
     // Emitters are drawn by the sh methods only: another method reaches the #error.
@@ -105,6 +109,21 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
     EXPECT_TRUE(contains(preprocessed.output, "emission_weighted_basis_integrals(light, point"));
   }
+  // The medium: each light's contribution attenuated from its centre (every method), and the
+  // ray-march pass's shader, which preprocesses at the order asked for.
+  const RenderPlan medium = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::medium});
+  EXPECT_TRUE(medium.has_pass(RenderPass::ray_march));
+  for (ShadingMethod method : kMethods) {
+    SCOPED_TRACE(shading_method_name(method));
+    const Preprocessed preprocessed = preprocess(lighting_shader_source(method, 3, kBrdfShDefines, medium));
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "radiance += medium_light_transmittance(light, "));
+  }
+  const std::string march = ray_march_shader_source(ShadingMethod::sh_legendre, 5, "");
+  EXPECT_TRUE(contains(march, "#define SHCLIP_MAX_ORDER 5\n"));
+  const Preprocessed march_preprocessed = preprocess(march);
+  ASSERT_EQ(march_preprocessed.exit_code, 0) << march_preprocessed.output;
+  EXPECT_TRUE(contains(march_preprocessed.output, "shclip_single_lobe_zonal_integrals(polygon, direction"));
   // Without polygon lights the light loop is left out.
   const Preprocessed no_lights = preprocess(lighting_shader_source(ShadingMethod::ltc, 0, "", make_render_plan({})));
   ASSERT_EQ(no_lights.exit_code, 0) << no_lights.output;

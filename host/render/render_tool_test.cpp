@@ -288,5 +288,40 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   EXPECT_NE(shadowed.err.find("draws the scene unshadowed"), std::string::npos) << shadowed.err;
 }
 
+// The fog scene (a medium, issue 7 step C): its features, an sh-legendre render and the reference
+// from the command line, close to each other (the GL renderer's error against the reference is
+// gl_deferred_renderer_medium_test's); ltc, arvo, mc and the Vulkan backend reject it.
+TEST_F(RenderTool, RendersTheFogScene) {
+  const std::string fog = std::string(SHCLIP_SCENES_DIRECTORY) + "/fog_quad.gltf";
+  const ToolRun features = run("--features '" + fog + "'");
+  EXPECT_EQ(features.out, "polygon-lights\nmedium\ndiffuse\n") << features.err;
+  const ToolRun gl = run("'" + fog + "' --size 32x18 --quiet --order 8 --frames 1 --method sh-legendre --out '" +
+                         path("fog.exr") + "'");
+  ASSERT_EQ(gl.exit_code, 0) << gl.err;
+  const ToolRun reference = run("'" + fog + "' --size 32x18 --quiet --method reference --out '" + path("fog_reference.exr") + "'");
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  const RgbImage image = read_exr_image(path("fog.exr")), exact = read_exr_image(path("fog_reference.exr"));
+  ASSERT_EQ(image.values.size(), exact.values.size());
+  double squared = 0, exact_squared = 0;
+  int lit_background = 0;
+  for (std::size_t i = 0; i < image.values.size(); ++i) {
+    squared += (image.values[i] - exact.values[i]) * (image.values[i] - exact.values[i]);
+    exact_squared += exact.values[i] * exact.values[i];
+  }
+  for (int x = 0; x < 32; ++x) lit_background += image.at(x, 0, 0) > 0.0f;  // the top row sees only fog
+  EXPECT_LT(std::sqrt(squared / exact_squared), 0.02);
+  EXPECT_EQ(lit_background, 32);
+  for (const char* method : {"ltc", "arvo", "mc"}) {
+    const ToolRun rejected = run("'" + fog + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
+    EXPECT_EQ(rejected.exit_code, 1) << method;
+    EXPECT_NE(rejected.err.find("the scene calls for medium: not implemented yet"), std::string::npos)
+        << method << ": " << rejected.err;
+  }
+  const ToolRun vulkan = run("'" + fog + "' --size 8x4 --backend vulkan --method ltc --out '" + path("x.exr") + "'");
+  EXPECT_EQ(vulkan.exit_code, 1);
+  EXPECT_NE(vulkan.err.find("medium: not implemented yet in the Vulkan deferred renderer"), std::string::npos) << vulkan.err;
+  EXPECT_FALSE(fs::exists(path("x.exr")));
+}
+
 }  // namespace
 }  // namespace shclip::host

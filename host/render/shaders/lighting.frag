@@ -31,8 +31,13 @@
 //                                  integrals, and they replace p in the BRDF table's sum (Belcour
 //                                  et al. 2018, Sec. 5.1: the integrand is the SH product of BRDF
 //                                  and emission)
-//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_MEDIUM, SHCLIP_FEATURE_SHADOWS (and EMITTERS for the
-//                                  other methods): not implemented yet (issue 7): each stops the
+//   SHCLIP_FEATURE_MEDIUM          a homogeneous medium (OpenGL): each light's contribution to a
+//                                  surface is attenuated by exp(-medium_extinction |x - c|), c the
+//                                  light's vertex mean (the transmittance at the polygon centre);
+//                                  the eye ray's attenuation and in-scattering are the ray-march
+//                                  pass's (shaders/ray_march.frag)
+//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_SHADOWS (and EMITTERS for the other methods, MEDIUM
+//                                  under Vulkan): not implemented yet (issue 7): each stops the
 //                                  compile with an #error naming it (the renderers reject such
 //                                  scenes earlier)
 //
@@ -76,8 +81,8 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #if defined(SHCLIP_FEATURE_PORTALS)
 #error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass (issue 7)"
 #endif
-#if defined(SHCLIP_FEATURE_MEDIUM)
-#error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the lighting pass (issue 7)"
+#if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
+#error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
 #endif
 #if defined(SHCLIP_FEATURE_SHADOWS)
 #error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass (issue 7)"
@@ -168,6 +173,19 @@ uniform int mc_frame_index;        // k: this frame's index in the progressive s
 uniform int mc_first_frame;        // the seed's frame is mc_first_frame + k (independent runs)
 uniform int mc_samples_per_frame;  // estimator iterations per pixel, per light, per frame
 layout(binding = 6) uniform sampler2D mc_previous_mean;  // the mean of frames 0..k-1 (unused at k = 0)
+#endif
+
+#if defined(SHCLIP_FEATURE_MEDIUM)
+uniform float medium_extinction;  // sigma_t, 1/m
+
+// The light's transmittance to a point, taken at the polygon's centre (its vertex mean).
+float medium_light_transmittance(int light, vec3 position) {
+  vec3 centre = vec3(0.0);
+  int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  for (int k = 0; k < count; ++k) centre += render_lights[light].vertices[k].xyz;
+  centre /= float(max(count, 1));
+  return exp(-medium_extinction * length(position - centre));
+}
 #endif
 
 struct SurfacePoint {
@@ -302,7 +320,12 @@ void main() {
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
 #if defined(SHCLIP_FEATURE_POLYGON_LIGHTS) || defined(SHCLIP_FEATURE_EMITTERS)
+#if defined(SHCLIP_FEATURE_MEDIUM)
+    for (int light = 0; light < light_count; ++light)
+      radiance += medium_light_transmittance(light, point.position) * light_contribution(light, point);
+#else
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
+#endif
 #endif
 #if defined(SHCLIP_RENDER_METHOD_MC)
     // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background

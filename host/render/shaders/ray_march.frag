@@ -1,0 +1,113 @@
+// shclip-render ray-march pass (host/features: the `ray-march` pass of a scene with a medium;
+// host/reference/README.md, "The medium", for the model): a full-screen triangle that, per pixel,
+// attenuates the lighting pass's radiance along the eye ray's part inside the medium's region (an
+// axis-aligned box) and adds the single scattering of the polygon lights along it (Belcour et al.
+// 2018, Sec. 5.1, Eq. 15, with the light's transmittance at its polygon centre):
+//   L = T(b - a) L_lit + sum_i sigma_s T(s_i) sum_lights L_e T(|x_i - c|) Phi(x_i) ds,
+//   Phi(x) = integral over the light's polygon seen from x of p(w . d) dw
+//          = sum_l w_l S_l(d),  w_l = c_l sqrt((2l+1) / (4 pi))  (the phase lobe's zonal
+//            coefficients c_l up to the order, computed on the host; S_l the zonal integrals of
+//            the polygon about the eye ray's direction d: shclip_single_lobe_zonal_integrals),
+// midpoint rule: medium_march_steps equal steps, s_i = (i + 1/2) ds from the segment's start a,
+// deterministic. Sidedness as for surfaces (shclip_apply_light_sidedness).
+// The host inserts after the version line: SHCLIP_MAX_ORDER (the order of the phase lobe),
+// SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, and a CPU driver's loop budget.
+// Loops run to uniform bounds with straight-line bodies (glsl/README.md).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+
+#define SHCLIP_MAX_POLYGON_VERTICES 8
+#include "shclip/shclip.glsl"
+
+// One light, std430: lighting.frag's struct RenderLight (GlDeferredRenderer packs it).
+struct RenderLight {
+  vec4 vertices[8];
+  vec4 radiance;
+  int vertex_count;
+  int two_sided;
+  int padding0;
+  int padding1;
+};
+layout(std430, binding = 1) readonly buffer RenderLights {
+  RenderLight render_lights[];
+};
+
+layout(binding = 0) uniform sampler2D gbuffer_position_and_kind;  // xyz world position, w kind
+layout(binding = 7) uniform sampler2D lit_radiance;               // the lighting pass's output
+
+uniform int light_count;
+uniform vec3 camera_position;
+uniform mat4 inverse_view_projection;  // OpenGL NDC -> world (background pixels' rays)
+uniform float viewport_width;   // pixels
+uniform float viewport_height;
+uniform float medium_extinction;       // sigma_t, 1/m
+uniform vec3 medium_scattering;        // sigma_s = albedo sigma_t, per channel
+uniform vec3 medium_region_lower;
+uniform vec3 medium_region_upper;
+uniform int medium_march_steps;
+uniform float phase_weights[SHCLIP_MAX_ORDER];  // w_l above
+
+layout(location = 0) out vec4 color;
+
+// [enter, exit] of the ray inside the box, limited to [0, max_distance] (enter >= exit: empty).
+vec2 ray_segment_in_region(vec3 origin, vec3 direction, float max_distance) {
+  float enter = 0.0;
+  float exit = max_distance;
+  for (int axis = 0; axis < 3; ++axis) {
+    float o = origin[axis];
+    float d = direction[axis];
+    bool parallel = abs(d) < 1e-20;
+    float safe = parallel ? 1.0 : d;
+    float near = (medium_region_lower[axis] - o) / safe;
+    float far = (medium_region_upper[axis] - o) / safe;
+    float low = parallel ? ((o < medium_region_lower[axis] || o > medium_region_upper[axis]) ? 1e30 : -1e30) : min(near, far);
+    float high = parallel ? ((o < medium_region_lower[axis] || o > medium_region_upper[axis]) ? -1e30 : 1e30) : max(near, far);
+    enter = max(enter, low);
+    exit = min(exit, high);
+  }
+  return vec2(enter, exit);
+}
+
+// L_e T(|x - c|) Phi(x) for one light, per channel.
+vec3 light_inscattering(int light, vec3 x, vec3 direction) {
+  vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  vec3 centre = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    directions[k] = render_lights[light].vertices[k].xyz - x;
+    centre += render_lights[light].vertices[k].xyz;
+  }
+  centre /= float(max(count, 1));
+  ShclipPolygon polygon = shclip_make_polygon(directions, count);
+  float zonal[SHCLIP_MAX_ORDER];
+  shclip_single_lobe_zonal_integrals(polygon, direction, SHCLIP_MAX_ORDER, zonal);
+  float phase = 0.0;
+  for (int l = 0; l < SHCLIP_MAX_ORDER; ++l) phase += phase_weights[l] * zonal[l];
+  phase = shclip_apply_light_sidedness(phase, shclip_polygon_solid_angle(polygon), render_lights[light].two_sided != 0);
+  return render_lights[light].radiance.rgb * (exp(-medium_extinction * length(x - centre)) * phase);
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 position_and_kind = texelFetch(gbuffer_position_and_kind, pixel, 0);
+  vec3 lit = texelFetch(lit_radiance, pixel, 0).rgb;
+  int kind = int(position_and_kind.w + 0.5);
+  // The eye ray: to the surface or light the pixel sees, else through the pixel's centre.
+  vec2 ndc = 2.0 * gl_FragCoord.xy / vec2(viewport_width, viewport_height) - 1.0;
+  vec4 near_point = inverse_view_projection * vec4(ndc, -1.0, 1.0);
+  vec3 to_point = kind == 0 ? near_point.xyz / near_point.w - camera_position : position_and_kind.xyz - camera_position;
+  float distance_to_point = length(to_point);
+  vec3 direction = to_point / distance_to_point;
+  vec2 segment = ray_segment_in_region(camera_position, direction, kind == 0 ? 1e30 : distance_to_point);
+  float length_inside = max(0.0, segment.y - segment.x);
+  float step_length = length_inside / float(medium_march_steps);
+  vec3 scattered = vec3(0.0);
+  for (int i = 0; i < medium_march_steps; ++i) {
+    float s = (float(i) + 0.5) * step_length;
+    vec3 x = camera_position + (segment.x + s) * direction;
+    vec3 at_step = vec3(0.0);
+    for (int light = 0; light < light_count; ++light) at_step += light_inscattering(light, x, direction);
+    scattered += exp(-medium_extinction * s) * step_length * at_step;
+  }
+  color = vec4(exp(-medium_extinction * length_inside) * lit + medium_scattering * scattered, 1.0);
+}
