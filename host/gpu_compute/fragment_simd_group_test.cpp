@@ -90,8 +90,8 @@ TEST(FragmentSimdGroup, ASliverLeavesTheOtherFragmentsOfItsGroupExact) {
     ASSERT_GE(batch.add(query, error), 0) << error;
   }
   backend->run(batch);
-  const bool cpu_driver = shclip::gpu::is_cpu_driver(backend->device_description());
-  // The sliver's error by the C++ float boundary formulas (no small-polygon rule).
+  // The sliver's error by the C++ float boundary formulas (no small-polygon rule): what a CPU
+  // driver's budget falls back to.
   double float_boundary_error = 0;
   {
     const shclip::SphericalPolygon<double> region = clipped(polygons[0]);
@@ -114,11 +114,10 @@ TEST(FragmentSimdGroup, ASliverLeavesTheOtherFragmentsOfItsGroupExact) {
     const std::span<const float> basis = batch.basis(i);
     double worst = 0;
     for (int k = 0; k < kOrder * kOrder; ++k) worst = std::max(worst, std::fabs(basis[k] - reference[k]));
-    // The slivers (queries 0 and 6): on a CPU driver, within twice the error of the C++ float
-    // boundary formulas on the same polygon; elsewhere the thin-polygon rule's 1e-5.
-    double tolerance = 1e-5;
-    if (polygons[i] == polygons[0] && cpu_driver) tolerance = std::max(tolerance, 2 * float_boundary_error);
-    EXPECT_LE(worst / std::fabs(solid_angle), tolerance) << "query " << i;
+    // Every query within the thin-polygon rule's 1e-5, the slivers (queries 0 and 6) included: on a
+    // CPU driver they take the boundary formulas, whose float error on this sliver (printed above)
+    // is below it.
+    EXPECT_LE(worst / std::fabs(solid_angle), 1e-5) << "query " << i;
     EXPECT_NEAR(batch.solid_angle(i), solid_angle, 1e-6 * std::fabs(solid_angle)) << "query " << i;
   }
 }
