@@ -377,6 +377,27 @@ def pareto_section(gpu, runs, charts, report_dir):
 TIME_LIMIT_S = 20 * 60
 
 
+def effects_section(effects):
+    """The effects a scene calls for: each effect scene's frame time with and without the effect."""
+    lines = ["## Effects: time per frame with and without (issue 7)", ""]
+    if not effects.get("measured"):
+        return lines + [f"Not measured: {effects.get('reason', 'no effect results')}.", ""]
+    lines += ["Each asset scene whose feature set (`shclip-render --features`) has an effect is left out of the "
+              "method sweep above and rendered here twice: as it is, and with the effect removed from the glTF "
+              "(the renderer then compiles and runs none of that effect's code or passes). Shader cache "
+              "disabled, as above.", "",
+              "| scene | effect | method, order, size | with the effect (ms/frame) | without (ms/frame) | ratio |",
+              "|---|---|---|---|---|---|"]
+    for row in effects["rows"]:
+        with_run, without_run = row.get("with", {}), row.get("without", {})
+        cell = lambda run: fmt_ms(run.get("frame_ms_median")) if run.get("ok") else \
+            f"not measured ({run.get('reason', '?')})"
+        lines.append(f"| {row['scene']} | {row['effect']} | {with_run.get('method', '?')} {row['order']}, "
+                     f"{row['size']} | {cell(with_run)} | {cell(without_run)} | "
+                     f"{fmt_ratio(row['ratio']) if row.get('ratio') else '-'} |")
+    return lines + [""]
+
+
 def duration_line(meta):
     """The run's duration against the issue's 20-minute limit."""
     duration = meta.get("duration_s")
@@ -428,6 +449,7 @@ def main(argv=None):
     parser.add_argument("--accuracy-table", help="shclip-accuracy-table's output")
     parser.add_argument("--gpu-json", help="measure_gpu.measure()'s result as JSON")
     parser.add_argument("--meta-json", help="the run's command, date, settings and machine")
+    parser.add_argument("--effects-json", help="measure_effects.measure()'s result as JSON")
     parser.add_argument("--out-dir", required=True, help="writes OUT/accuracy-vs-time.md and OUT/accuracy-vs-time/")
     args = parser.parse_args(argv)
 
@@ -457,6 +479,9 @@ def main(argv=None):
     gpu = {"measured": False, "reason": meta.get("gpu_reason", "no GPU results")}
     if args.gpu_json and os.path.isfile(args.gpu_json):
         gpu = load_json(args.gpu_json)
+    effects = {"measured": False, "reason": "no effect results"}
+    if args.effects_json and os.path.isfile(args.effects_json):
+        effects = load_json(args.effects_json)
     runs = analysis.with_ratios(analysis.borrow_errors(gpu.get("runs", []), settings.get("error_size", "320x180")))
     failed = [r for r in gpu.get("runs", []) if not r.get("ok")]
 
@@ -476,6 +501,13 @@ def main(argv=None):
                for r in runs for t, e in (r.get("range_errors") or {}).items()],
               ["scene", "size", "method", "order", "reference", "range", "pixels", "rmse", "max_error", "error_from",
                "frame_ms_median", "ltc_time_ratio"])
+    write_csv(os.path.join(assets, "effects.csv"),
+              [{"scene": r["scene"], "effect": r["effect"], "order": r["order"], "size": r["size"],
+                "with_ms": r.get("with", {}).get("frame_ms_median"), "without_ms": r.get("without", {}).get(
+                    "frame_ms_median"), "ratio": r.get("ratio"),
+                "reason": r.get("with", {}).get("reason") or r.get("without", {}).get("reason")}
+               for r in effects.get("rows", [])],
+              ["scene", "effect", "order", "size", "with_ms", "without_ms", "ratio", "reason"])
     answer_rows = analysis.answers(runs, "sh") + analysis.answers(runs, "sh-legendre") if gpu.get("measured") else []
     write_csv(os.path.join(assets, "targets.csv"), answer_rows,
               ["scene", "size", "method", "ltc_ms", "ltc_rmse", "at_ltc_time", "to_ltc_error", "aim", "aim_detail"])
@@ -537,6 +569,7 @@ def main(argv=None):
                          charts)
     lines += gpu_section(gpu, runs + failed, settings)
     lines += pareto_section(gpu, runs, charts, report_dir)
+    lines += effects_section(effects)
     report = os.path.join(report_dir, REPORT_NAME + ".md")
     with open(report, "w", encoding="utf-8") as f:
         f.write("\n".join(lines).rstrip() + "\n")

@@ -6,7 +6,8 @@ Called by tools/bench/run (see tools/bench/README.md); the steps, each announced
      shclip-accuracy-table, shclip-render and shclip-render-reference (a renderer that does not
      build only makes section 2 "not measured");
   2. CPU: shclip-bench-cpu (time per integral) and shclip-accuracy-table (error per order);
-  3. GPU: shclip-render per scene, method and order (measure_gpu.py);
+  3. GPU: the scenes with an effect (fog) with and without it (measure_effects.py), then
+     shclip-render per plain scene, method and order (measure_gpu.py);
   4. report.py: CSV, PNG and OUT/accuracy-vs-time.md from the raw files saved in
      OUT/accuracy-vs-time/raw/ (so the report can be regenerated without measuring again).
 """
@@ -26,6 +27,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import machine  # noqa: E402
 import measure_cpu  # noqa: E402
+import measure_effects  # noqa: E402
 import measure_gpu  # noqa: E402
 import report  # noqa: E402
 from progress import say  # noqa: E402
@@ -199,12 +201,19 @@ def main():
         os.path.join(build_dir, "host", "render", "shclip-render")
     reference_renderer = os.path.abspath(args.reference_renderer) if args.reference_renderer else \
         os.path.join(build_dir, "host", "reference", "shclip-render-reference")
+    effects_json = os.path.join(raw, "effects.json")
+    effects = {"measured": False, "reason": gpu_reason or "", "rows": []}
     if gpu_reason is None:
         scenes = sorted(glob.glob(os.path.join(ROOT, "assets", "scenes", "*.gltf")))
         if settings["scenes"] != "all":
             scenes = [s for s in scenes if os.path.basename(s) in settings["scenes"]]
         work = tempfile.mkdtemp(prefix="shclip-bench-render-")
         try:
+            # The scenes with an effect (fog, ...) go to the effects section (first: a few runs at
+            # a small size), the others to the method sweep.
+            scenes, scene_effects = measure_effects.split_scenes(renderer, scenes)
+            say(f"effects: {len(scene_effects)} scene(s) with an effect")
+            effects = measure_effects.measure(renderer, scene_effects, work)
             say(f"GPU: {renderer} on {len(scenes)} scene(s)")
             meta["load_average_gpu_start"] = machine.load_average()
             gpu_budget = gpu_time_budget(settings, time.monotonic() - measuring_started)
@@ -221,6 +230,8 @@ def main():
         say(f"GPU: not measured: {gpu['reason']}")
     with open(gpu_json, "w", encoding="utf-8") as f:
         json.dump(gpu, f, indent=1)
+    with open(effects_json, "w", encoding="utf-8") as f:
+        json.dump(effects, f, indent=1)
 
     # 4. Report.
     meta["duration_s"] = time.monotonic() - started
@@ -229,7 +240,7 @@ def main():
     with open(meta_json, "w", encoding="utf-8") as f:
         json.dump(meta, f, indent=1)
     path = report.main(["--cpu-json", cpu_json, "--accuracy-table", accuracy_text, "--gpu-json", gpu_json,
-                        "--meta-json", meta_json, "--out-dir", out_dir])
+                        "--effects-json", effects_json, "--meta-json", meta_json, "--out-dir", out_dir])
     say(f"done in {time.monotonic() - started:.0f} s: {path}")
     return 0 if cpu_reason is None and accuracy_reason is None else 1
 

@@ -15,6 +15,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import analysis  # noqa: E402
+import measure_effects  # noqa: E402
 import measure_gpu  # noqa: E402
 import plot  # noqa: E402
 import report  # noqa: E402
@@ -251,6 +252,72 @@ class FakeRenderer(unittest.TestCase):
         answer = analysis.answers(runs, "sh")[0]
         self.assertEqual(answer["aim"], "not met")
         self.assertIn("not reached up to order 5", answer["to_ltc_error"])
+
+
+# A renderer for the effects section: --features reads the scene's extensions; a scene with the
+# medium renders in 40 ms a frame, without it in 10 ms.
+FAKE_EFFECT_RENDERER = r"""#!/usr/bin/env python3
+import json, os, sys
+args = sys.argv[1:]
+if args[0] == "--features":
+    document = json.load(open(args[1]))
+    print("polygon-lights")
+    if "SHCLIP_medium" in document.get("extensions", {}):
+        print("medium")
+    print("diffuse")
+    sys.exit(0)
+value = lambda flag: args[args.index(flag) + 1] if flag in args else None
+if os.environ.get("MESA_SHADER_CACHE_DISABLE") != "true":
+    sys.exit(4)
+document = json.load(open(args[0]))
+ms = 40.0 if "SHCLIP_medium" in document.get("extensions", {}) else 10.0
+open(value("--out"), "w").write("fake exr")
+print(f"frame_ms_median={ms} frame_ms_min={ms} frame_ms_max={ms} compile_s=0.1 device=Fake GL 4.5 (test)")
+"""
+
+
+class Effects(unittest.TestCase):
+    def test_effect_scenes_leave_the_sweep_and_are_timed_with_and_without(self):
+        with tempfile.TemporaryDirectory() as work:
+            binary = os.path.join(work, "shclip-render")
+            write_executable(binary, FAKE_EFFECT_RENDERER)
+            plain, fog = os.path.join(work, "plain.gltf"), os.path.join(work, "fog.gltf")
+            with open(plain, "w", encoding="utf-8") as f:
+                json.dump(FAKE_SCENE, f)
+            with open(fog, "w", encoding="utf-8") as f:
+                json.dump(dict(FAKE_SCENE, extensionsUsed=["SHCLIP_polygon_light", "SHCLIP_medium"],
+                               extensions={"SHCLIP_medium": {"extinction": 0.1}}), f)
+            sweep, scene_effects = measure_effects.split_scenes(binary, [plain, fog])
+            self.assertEqual(sweep, [plain])
+            self.assertEqual(scene_effects, [(fog, "medium")])
+            effects = measure_effects.measure(binary, scene_effects, work)
+            self.assertTrue(effects["measured"], effects["reason"])
+            row = effects["rows"][0]
+            self.assertEqual((row["with"]["frame_ms_median"], row["without"]["frame_ms_median"]), (40.0, 10.0))
+            self.assertEqual(row["ratio"], 4.0)
+            # The stripped scene lost the extension and its extensionsUsed entry, nothing else.
+            with open(os.path.join(work, "without_medium_fog.gltf"), encoding="utf-8") as f:
+                stripped = json.load(f)
+            self.assertNotIn("extensions", stripped)
+            self.assertEqual(stripped["extensionsUsed"], ["SHCLIP_polygon_light"])
+            self.assertEqual(stripped["materials"], FAKE_SCENE["materials"])
+            # The report's section.
+            effects_json = os.path.join(work, "effects.json")
+            with open(effects_json, "w", encoding="utf-8") as f:
+                json.dump(effects, f)
+            out = os.path.join(work, "out")
+            report.main(["--effects-json", effects_json, "--out-dir", out])
+            with open(os.path.join(out, "accuracy-vs-time.md"), encoding="utf-8") as f:
+                text = f.read()
+            self.assertIn("## Effects: time per frame with and without (issue 7)", text)
+            self.assertIn("| fog.gltf | medium | sh-legendre 6, 160x90 | 40.0 | 10.0 | 4.00x |", text)
+            self.assertEqual(read_csv(os.path.join(out, "accuracy-vs-time", "effects.csv"))[0]["ratio"], "4.0")
+
+    def test_no_effect_results_say_not_measured(self):
+        with tempfile.TemporaryDirectory() as work:
+            report.main(["--out-dir", work])
+            with open(os.path.join(work, "accuracy-vs-time.md"), encoding="utf-8") as f:
+                self.assertIn("Not measured: no effect results.", f.read())
 
 
 class TimeBudget(unittest.TestCase):

@@ -1,0 +1,97 @@
+"""Section 3 of the report: the effects a scene calls for (issue 7), time per frame with and without.
+
+The method sweep (measure_gpu) times plain polygon-light scenes; a scene whose feature set
+(`shclip-render --features SCENE`, host/features/README.md) has an effect in EFFECTS is left out of
+it and measured here instead: the scene as it is and the same scene with that effect removed (the
+glTF rewritten without the effect's extension, in a temporary file), each with sh-legendre at
+ORDER, SIZE and FRAMES, the shader cache disabled as in the sweep. The ratio with / without is
+what the effect costs per frame; the scene without it runs the plan without the effect's code and
+pass (host/features: no ray-march pass, no medium code without a medium).
+"""
+
+import json
+import os
+import subprocess
+
+import measure_gpu
+from progress import say
+
+ORDER = 6
+SIZE = "160x90"
+FRAMES = 3
+METHOD = "sh-legendre"
+
+
+def strip_medium(document):
+    """The glTF document without its SHCLIP_medium (the file-level extension)."""
+    extensions = dict(document.get("extensions", {}))
+    extensions.pop("SHCLIP_medium", None)
+    stripped = dict(document)
+    if extensions:
+        stripped["extensions"] = extensions
+    else:
+        stripped.pop("extensions", None)
+    for key in ("extensionsUsed", "extensionsRequired"):
+        if key in stripped:
+            stripped[key] = [name for name in stripped[key] if name != "SHCLIP_medium"]
+    return stripped
+
+
+# The effects measured here: feature name -> how to remove it from a scene.
+EFFECTS = {"medium": strip_medium}
+
+
+def scene_features(renderer, scene):
+    """The feature names shclip-render prints for the scene, or None if it fails."""
+    try:
+        completed = subprocess.run([renderer, "--features", scene], stdout=subprocess.PIPE,
+                                   stderr=subprocess.STDOUT, text=True, timeout=120)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    if completed.returncode != 0:
+        return None
+    return [line.strip() for line in completed.stdout.splitlines() if line.strip()]
+
+
+def split_scenes(renderer, scenes):
+    """(plain scenes for the method sweep, [(scene, effect)] for this section). A scene whose
+    features cannot be read stays in the sweep (which reports its failure)."""
+    plain, effects = [], []
+    for scene in scenes:
+        features = scene_features(renderer, scene) or []
+        present = [name for name in EFFECTS if name in features]
+        if present:
+            effects += [(scene, name) for name in present]
+        else:
+            plain.append(scene)
+    return plain, effects
+
+
+def measure(renderer, scene_effects, work_dir, budget_s=None):
+    """{"measured", "reason", "rows": [{"scene", "effect", "order", "size", "frames", "with",
+    "without", "ratio"}]} where "with" and "without" are measure_gpu.run_renderer records."""
+    if not measure_gpu.executable(renderer):
+        return {"measured": False, "reason": f"no renderer at {renderer}", "rows": []}
+    rows = []
+    spent = 0.0
+    for scene, effect in scene_effects:
+        row = {"scene": os.path.basename(scene), "effect": effect, "order": ORDER, "size": SIZE, "frames": FRAMES}
+        if budget_s is not None and spent > budget_s:
+            row["with"] = row["without"] = measure_gpu.skipped(scene, METHOD, ORDER, SIZE, FRAMES)
+            rows.append(row)
+            continue
+        with open(scene, encoding="utf-8") as f:
+            document = json.load(f)
+        stripped = os.path.join(work_dir, f"without_{effect}_" + os.path.basename(scene))
+        with open(stripped, "w", encoding="utf-8") as f:
+            json.dump(EFFECTS[effect](document), f)
+        say(f"effects: {os.path.basename(scene)} with and without {effect}")
+        row["with"] = measure_gpu.run_renderer(renderer, scene, METHOD, ORDER, SIZE, FRAMES,
+                                               os.path.join(work_dir, "effect_with.exr"))
+        row["without"] = measure_gpu.run_renderer(renderer, stripped, METHOD, ORDER, SIZE, FRAMES,
+                                                  os.path.join(work_dir, "effect_without.exr"))
+        spent += row["with"].get("wall_s", 0) + row["without"].get("wall_s", 0)
+        if row["with"].get("ok") and row["without"].get("ok") and row["without"]["frame_ms_median"] > 0:
+            row["ratio"] = row["with"]["frame_ms_median"] / row["without"]["frame_ms_median"]
+        rows.append(row)
+    return {"measured": bool(rows), "reason": "" if rows else "no asset scene has an effect", "rows": rows}
