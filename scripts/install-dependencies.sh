@@ -17,8 +17,8 @@ packages=(
   libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
   # shclip-demo (host/demo): the GLFW window, the Dear ImGui panel (a static library with its GLFW
   # and OpenGL 3 backends), libOpenGL for the window context's GL calls; xvfb and xauth give its
-  # screenshot tests a virtual X display (xvfb-run)
-  libglfw3-dev libimgui-dev libopengl-dev xvfb xauth
+  # screenshot tests a virtual X display (xvfb-run); xdotool sends real key presses in its keyboard test
+  libglfw3-dev libimgui-dev libopengl-dev xvfb xauth xdotool
   # the fuzz targets (libFuzzer)
   clang libclang-rt-14-dev
 )

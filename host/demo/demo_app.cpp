@@ -298,8 +298,16 @@ int DemoApp::run() {
       return 0;
     }
     window_->present();
+    if (frame == 1) {
+      // The first frame includes the shader compilation (seconds on a CPU driver): say when the
+      // window starts answering.
+      std::printf("shclip-demo: window ready\n");
+      std::fflush(stdout);
+    }
     apply(actions);
   }
+  // Closed by the user (Escape or the window's close button): the same summary as after --frames.
+  print_summary(frame);
   return 0;
 }
 

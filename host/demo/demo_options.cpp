@@ -49,8 +49,9 @@ const char* const kDemoHelp =
     "the next / previous method, + / - the SH order, arrows orbit, PageUp / PageDown zoom, F renders\n"
     "the reference, H hides the panel, Esc quits.\n"
     "\n"
-    "Needs a display (X11; without one run it under xvfb-run). With --frames it prints one line per\n"
-    "run: the method, the GPU frame time and the RMSE when a current reference exists. Exit code 0 on\n"
+    "Needs a display (X11; without one run it under xvfb-run). After --frames, or when the window is\n"
+    "closed, it prints a summary: the method, the GPU frame time, the camera and the RMSE when a current\n"
+    "reference exists. Exit code 0 on\n"
     "success, 1 when the scene cannot be loaded, the window or the renderer cannot be made or the\n"
     "screenshot cannot be written, 2 for bad usage.\n";
 
