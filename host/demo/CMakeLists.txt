@@ -51,14 +51,15 @@ if(SHCLIP_BUILD_TESTS)
   add_dependencies(demo_tool_test shclip-demo shclip-render)
   # One virtual X server at a time: concurrent `xvfb-run -a` can pick the same display number.
   gtest_discover_tests(demo_tool_test PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display DISCOVERY_TIMEOUT 60)
-  # The keys through real X events (xdotool: XTEST key presses into the window under xvfb-run).
+  # The keys and a panel click through real X events (xdotool: XTEST input into the window under
+  # xvfb-run).
   find_program(SHCLIP_XDOTOOL xdotool)
   if(SHCLIP_XVFB_RUN AND SHCLIP_XDOTOOL)
-    add_test(NAME demo_keyboard
-             COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/keyboard_test.sh $<TARGET_FILE:shclip-demo>
+    add_test(NAME demo_real_input
+             COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
                      ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf)
-    set_tests_properties(demo_keyboard PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
+    set_tests_properties(demo_real_input PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
   else()
-    message(STATUS "xvfb-run or xdotool not found: the demo's keyboard test is not built (install xvfb and xdotool)")
+    message(STATUS "xvfb-run or xdotool not found: the demo's real-input test is not built (install xvfb and xdotool)")
   endif()
 endif()

@@ -249,9 +249,10 @@ void DemoApp::print_summary(int frames) const {
               readout_.median_frame_milliseconds);
   std::printf("reference: %s\n", readout_.reference_status.c_str());
   const glm::dvec3 position = scene_.camera.position();
-  std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f yaw=%.4f pitch=%.4f zoom=%.4f",
+  std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f yaw=%.4f pitch=%.4f zoom=%.4f exposure=%.2f",
               readout_.frame_milliseconds, readout_.median_frame_milliseconds, position.x, position.y, position.z,
-              controller_->yaw_degrees(), controller_->pitch_degrees(), controller_->zoom_factor());
+              controller_->yaw_degrees(), controller_->pitch_degrees(), controller_->zoom_factor(),
+              settings_.exposure_stops);
   if (readout_.difference)
     std::printf(" rmse=%.6g relative_rmse=%.6g max_error=%.6g", readout_.difference->rmse,
                 readout_.difference->relative_rmse, readout_.difference->max_abs_error);
