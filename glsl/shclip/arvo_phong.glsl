@@ -15,7 +15,8 @@
 // Methods (SHCLIP_AXIAL_MOMENT_*): automatic (the guarded choice: the small-polygon rule for a
 // region small against the lobe, the tail series when the whole region lies where t^n <
 // eps^(1/8), else Arvo's forward recurrence), or one forced. Loop bounds are runtime ints: the cost
-// is ~n steps per edge (up to ~9 n for the tail series). Bad input (n outside
+// is ~n steps per edge (up to ~9 n for the tail series), 16 steps per loop iteration (for the CPU
+// drivers' loop limit, glsl/README.md). Bad input (n outside
 // 0..SHCLIP_MAX_PHONG_EXPONENT, a zero or non-finite direction, an invalid polygon, an unknown
 // method) gives 0, never NaN or Inf.
 #include "polygon_edges.glsl"
@@ -32,6 +33,10 @@
 #define SHCLIP_ARVO_MAX_SMALL_POLYGON_PARTS 8
 // A tail series longer than this many terms per unit of (n + 16) is not affordable.
 #define SHCLIP_ARVO_TAIL_TERMS_PER_EXPONENT 64.0
+// Recurrence steps per loop iteration of the edge sums (the loop bodies call the step 16 times): a
+// CPU driver (llvmpipe, lavapipe) ends all loops of a SIMD group after 65535 iterations in all
+// (glsl/README.md), and n = 10^4 takes up to ~9 n steps per edge.
+#define SHCLIP_ARVO_STEPS_PER_LOOP_ITERATION 16
 // The smallest normal float, 2^-126.
 #define SHCLIP_FLOAT_MIN_NORMAL 1.17549435082228751e-38
 
@@ -100,18 +105,21 @@ ShclipArvoEdge shclip_arvo_edge(ShclipPolygonEdges edges, int e, vec3 w, vec3 pe
 // Upwards (Arvo's direction): E_0 = x, E_1 = a sin x + b (1 - cos x),
 // E_j = (a^{j-1} b + t(x)^{j-1} s + (j-1) c^2 E_{j-2}) / j. The sums are of E_j for j <= n, or with
 // tail_series of E_j for j > n until both parities converge (E_{j+2} <= peak^2 E_j for t >= 0).
+// The loop takes SHCLIP_ARVO_STEPS_PER_LOOP_ITERATION steps per iteration (the same steps, in the
+// same order, as one per iteration): CPU drivers allow 65535 loop iterations per invocation.
 #ifndef SHCLIP_ARVO_UPWARD_EDGE_SUMS
 #define SHCLIP_ARVO_UPWARD_EDGE_SUMS
-ShclipArvoEdgeSums shclip_arvo_upward_edge_sums(ShclipArvoEdge edge, int n, bool tail_series, int last_index) {
-  vec2 even_sum = vec2(0.0, 0.0), odd_sum = vec2(0.0, 0.0);
-  float even_before = 0.0, odd_before = 0.0;  // E_{j-2} by parity
-  float start_power = 1.0, end_power = 1.0;   // a^{j-1}, t(x)^{j-1}
-  float ratio = edge.peak * edge.peak;
-  bool even_converged = false, odd_converged = false;
-  float at_exponent = 0.0;
-  int last = tail_series ? last_index : n;
-  bool done = false;
-  for (int j = 0; j <= last && !done; ++j) {
+struct ShclipArvoUpwardState {
+  vec2 even_sum, odd_sum;
+  float even_before, odd_before;  // E_{j-2} by parity
+  float start_power, end_power;   // a^{j-1}, t(x)^{j-1}
+  float at_exponent;
+  bool even_converged, odd_converged, done;
+};
+// The state after step j (unchanged once past `last` or converged).
+ShclipArvoUpwardState shclip_arvo_upward_step(ShclipArvoUpwardState state, ShclipArvoEdge edge, int j, int n, bool tail_series,
+                             int last, float ratio) {
+  if (j <= last && !state.done) {
     bool even = j % 2 == 0;
     float value;
     if (j == 0) {
@@ -119,27 +127,48 @@ ShclipArvoEdgeSums shclip_arvo_upward_edge_sums(ShclipArvoEdge edge, int n, bool
     } else if (j == 1) {
       value = edge.a * edge.sin_arc + edge.b * edge.one_minus_cos_arc;
     } else {
-      start_power *= edge.a;
-      end_power *= edge.end;
-      value = (start_power * edge.b + end_power * edge.s + float(j - 1) * edge.c_squared * (even ? even_before : odd_before)) /
+      state.start_power *= edge.a;
+      state.end_power *= edge.end;
+      value = (state.start_power * edge.b + state.end_power * edge.s +
+               float(j - 1) * edge.c_squared * (even ? state.even_before : state.odd_before)) /
               float(j);
     }
-    if (even) even_before = value;
-    else odd_before = value;
-    if (j == n) at_exponent = value;
+    if (even) state.even_before = value;
+    else state.odd_before = value;
+    if (j == n) state.at_exponent = value;
     if (!tail_series || j > n) {
-      if (even) even_sum = shclip_compensated_add(even_sum, value);
-      else odd_sum = shclip_compensated_add(odd_sum, value);
+      if (even) state.even_sum = shclip_compensated_add(state.even_sum, value);
+      else state.odd_sum = shclip_compensated_add(state.odd_sum, value);
     }
     if (tail_series && j > n) {
-      float sum = even ? even_sum.x + even_sum.y : odd_sum.x + odd_sum.y;
+      float sum = even ? state.even_sum.x + state.even_sum.y : state.odd_sum.x + state.odd_sum.y;
       bool converged = abs(value) * ratio <= (1.0 - ratio) * SHCLIP_FLOAT_EPSILON * abs(sum);
-      if (even) even_converged = converged;
-      else odd_converged = converged;
-      done = even_converged && odd_converged;
+      if (even) state.even_converged = converged;
+      else state.odd_converged = converged;
+      state.done = state.even_converged && state.odd_converged;
     }
   }
-  return ShclipArvoEdgeSums(at_exponent, even_sum.x + even_sum.y, odd_sum.x + odd_sum.y);
+  return state;
+}
+ShclipArvoUpwardState shclip_arvo_upward_four_steps(ShclipArvoUpwardState state, ShclipArvoEdge edge, int j, int n,
+                                                    bool tail_series, int last, float ratio) {
+  state = shclip_arvo_upward_step(state, edge, j, n, tail_series, last, ratio);
+  state = shclip_arvo_upward_step(state, edge, j + 1, n, tail_series, last, ratio);
+  state = shclip_arvo_upward_step(state, edge, j + 2, n, tail_series, last, ratio);
+  return shclip_arvo_upward_step(state, edge, j + 3, n, tail_series, last, ratio);
+}
+ShclipArvoEdgeSums shclip_arvo_upward_edge_sums(ShclipArvoEdge edge, int n, bool tail_series, int last_index) {
+  ShclipArvoUpwardState state = ShclipArvoUpwardState(vec2(0.0, 0.0), vec2(0.0, 0.0), 0.0, 0.0, 1.0, 1.0, 0.0,
+                                                      false, false, false);
+  float ratio = edge.peak * edge.peak;
+  int last = tail_series ? last_index : n;
+  for (int j = 0; j <= last && !state.done; j += SHCLIP_ARVO_STEPS_PER_LOOP_ITERATION) {
+    state = shclip_arvo_upward_four_steps(state, edge, j, n, tail_series, last, ratio);
+    state = shclip_arvo_upward_four_steps(state, edge, j + 4, n, tail_series, last, ratio);
+    state = shclip_arvo_upward_four_steps(state, edge, j + 8, n, tail_series, last, ratio);
+    state = shclip_arvo_upward_four_steps(state, edge, j + 12, n, tail_series, last, ratio);
+  }
+  return ShclipArvoEdgeSums(state.at_exponent, state.even_sum.x + state.even_sum.y, state.odd_sum.x + state.odd_sum.y);
 }
 #endif
 
@@ -168,42 +197,75 @@ float shclip_arvo_power_step_down(float value, float base, int exponent, int nor
 // backward recurrence in Ehat_j = E_j / p^j, started from 0 at J = n + 2 + ln(eps) / ln(p / c)):
 //   Ehat_j = ((j+2) Ehat_{j+2} - ((a/p)^{j+1} b + (t(x)/p)^{j+1} s) / p) / ((j+1) c^2 / p^2).
 // The sums are of E_j for j > n (the tail series), by Horner's rule in p^2 on the way down.
+// SHCLIP_ARVO_STEPS_PER_LOOP_ITERATION steps per loop iteration, as upwards.
 #ifndef SHCLIP_ARVO_DOWNWARD_EDGE_SUMS
 #define SHCLIP_ARVO_DOWNWARD_EDGE_SUMS
+struct ShclipArvoDownwardState {
+  float start_power, end_power;  // (a/p)^{j+1}, (t(x)/p)^{j+1}
+  float even_after, odd_after;   // Ehat_{j+2} by parity
+  float even_tail, odd_tail;
+  float value;
+};
+// What every step of one edge shares.
+struct ShclipArvoDownwardEdge {
+  float b, s, peak, scaled_c_squared, ratio, start_base, end_base;
+  int start_normal_from, end_normal_from;
+};
+// The state after step j (unchanged below n).
+ShclipArvoDownwardState shclip_arvo_downward_step(ShclipArvoDownwardState state, ShclipArvoDownwardEdge edge, int j, int n) {
+  if (j >= n) {
+    bool even = j % 2 == 0;
+    float boundary = (state.start_power * edge.b + state.end_power * edge.s) / edge.peak;
+    state.value = (float(j + 2) * (even ? state.even_after : state.odd_after) - boundary) /
+                  (float(j + 1) * edge.scaled_c_squared);
+    if (even) state.even_after = state.value;
+    else state.odd_after = state.value;
+    if (j > n) {
+      if (even) state.even_tail = state.even_tail * edge.ratio + state.value;
+      else state.odd_tail = state.odd_tail * edge.ratio + state.value;
+    }
+    state.start_power = shclip_arvo_power_step_down(state.start_power, edge.start_base, j, edge.start_normal_from);
+    state.end_power = shclip_arvo_power_step_down(state.end_power, edge.end_base, j, edge.end_normal_from);
+  }
+  return state;
+}
+ShclipArvoDownwardState shclip_arvo_downward_four_steps(ShclipArvoDownwardState state, ShclipArvoDownwardEdge edge,
+                                                        int j, int n) {
+  state = shclip_arvo_downward_step(state, edge, j, n);
+  state = shclip_arvo_downward_step(state, edge, j - 1, n);
+  state = shclip_arvo_downward_step(state, edge, j - 2, n);
+  return shclip_arvo_downward_step(state, edge, j - 3, n);
+}
 ShclipArvoEdgeSums shclip_arvo_downward_edge_sums(ShclipArvoEdge edge, int n) {
   float peak = edge.peak;
   float rho = peak / edge.great_circle_peak;
-  float scaled_c_squared = edge.c_squared / (peak * peak);
-  float ratio = peak * peak;
   int extra = int(ceil(log(SHCLIP_FLOAT_EPSILON) / log(rho)));
   int top = n + 2 + extra;
-  float start_base = min(edge.a / peak, 1.0), end_base = min(edge.end / peak, 1.0);
-  int start_normal_from = shclip_arvo_power_normal_from(start_base, top + 1);
-  int end_normal_from = shclip_arvo_power_normal_from(end_base, top + 1);
-  float start_power = shclip_arvo_power_first(start_base, top + 1, start_normal_from);
-  float end_power = shclip_arvo_power_first(end_base, top + 1, end_normal_from);
-  float even_after = 0.0, odd_after = 0.0;  // Ehat_{j+2} by parity
-  float even_tail = 0.0, odd_tail = 0.0;
-  float value = 0.0;
-  for (int j = top; j >= n; --j) {
-    bool even = j % 2 == 0;
-    float boundary = (start_power * edge.b + end_power * edge.s) / peak;
-    value = (float(j + 2) * (even ? even_after : odd_after) - boundary) / (float(j + 1) * scaled_c_squared);
-    if (even) even_after = value;
-    else odd_after = value;
-    if (j > n) {
-      if (even) even_tail = even_tail * ratio + value;
-      else odd_tail = odd_tail * ratio + value;
-    }
-    start_power = shclip_arvo_power_step_down(start_power, start_base, j, start_normal_from);
-    end_power = shclip_arvo_power_step_down(end_power, end_base, j, end_normal_from);
+  ShclipArvoDownwardEdge downward_edge;
+  downward_edge.b = edge.b;
+  downward_edge.s = edge.s;
+  downward_edge.peak = peak;
+  downward_edge.scaled_c_squared = edge.c_squared / (peak * peak);
+  downward_edge.ratio = peak * peak;
+  downward_edge.start_base = min(edge.a / peak, 1.0);
+  downward_edge.end_base = min(edge.end / peak, 1.0);
+  downward_edge.start_normal_from = shclip_arvo_power_normal_from(downward_edge.start_base, top + 1);
+  downward_edge.end_normal_from = shclip_arvo_power_normal_from(downward_edge.end_base, top + 1);
+  ShclipArvoDownwardState state = ShclipArvoDownwardState(
+      shclip_arvo_power_first(downward_edge.start_base, top + 1, downward_edge.start_normal_from),
+      shclip_arvo_power_first(downward_edge.end_base, top + 1, downward_edge.end_normal_from), 0.0, 0.0, 0.0, 0.0, 0.0);
+  for (int j = top; j >= n; j -= SHCLIP_ARVO_STEPS_PER_LOOP_ITERATION) {
+    state = shclip_arvo_downward_four_steps(state, downward_edge, j, n);
+    state = shclip_arvo_downward_four_steps(state, downward_edge, j - 4, n);
+    state = shclip_arvo_downward_four_steps(state, downward_edge, j - 8, n);
+    state = shclip_arvo_downward_four_steps(state, downward_edge, j - 12, n);
   }
   float scale = pow(peak, float(n));  // p^n
   bool n_even = n % 2 == 0;
   // E_n; the tail of parity n + 1 starts at p^(n+1), that of parity n at p^(n+2).
-  float next_parity_tail = scale * peak * (n_even ? odd_tail : even_tail);
-  float same_parity_tail = scale * ratio * (n_even ? even_tail : odd_tail);
-  return ShclipArvoEdgeSums(scale * value, n_even ? same_parity_tail : next_parity_tail,
+  float next_parity_tail = scale * peak * (n_even ? state.odd_tail : state.even_tail);
+  float same_parity_tail = scale * downward_edge.ratio * (n_even ? state.even_tail : state.odd_tail);
+  return ShclipArvoEdgeSums(scale * state.value, n_even ? same_parity_tail : next_parity_tail,
                             n_even ? next_parity_tail : same_parity_tail);
 }
 #endif
@@ -388,13 +450,15 @@ ShclipClampedAxialMoments shclip_clamped_axial_moments(ShclipPolygon polygon, ve
     ShclipArvoEdge edge = shclip_arvo_edge(edges, e, w, perpendicular);
     ShclipArvoEdgeSums sums = ShclipArvoEdgeSums(0.0, 0.0, 0.0);
     float tail_sign = 1.0;
-    if (!tail) {
-      sums = shclip_arvo_upward_edge_sums(edge, n, false, n);
-    } else if (edge.peak > 0.0) {  // (t = 0 along the whole edge: E_j = 0 for j >= 1)
-      bool downward = edge.peak < edge.great_circle_peak &&
-                      float(n) * log(edge.great_circle_peak / region_peak) > -log_epsilon / 8.0;
-      sums = downward ? shclip_arvo_downward_edge_sums(edge, n) : shclip_arvo_upward_edge_sums(edge, n, true, tail_last_index);
-      tail_sign = -1.0;
+    // One call of each edge sum, so that a CPU driver runs one upward loop for the lanes of a SIMD
+    // group on either route, not one after the other. (In the tail, t = 0 along the whole edge
+    // gives E_j = 0 for j >= 1.)
+    bool downward = tail && edge.peak > 0.0 && edge.peak < edge.great_circle_peak &&
+                    float(n) * log(edge.great_circle_peak / region_peak) > -log_epsilon / 8.0;
+    if (!tail || edge.peak > 0.0) {
+      sums = downward ? shclip_arvo_downward_edge_sums(edge, n)
+                      : shclip_arvo_upward_edge_sums(edge, n, tail, tail ? tail_last_index : n);
+      tail_sign = tail ? -1.0 : 1.0;
     }
     float power_term = tail_sign * edge.inward_axis * (n_even ? sums.odd : sums.even);
     float next_power_term = tail_sign * edge.inward_axis * (n_even ? sums.even : sums.odd);

@@ -119,3 +119,25 @@ if(SHCLIP_BUILD_TESTS)
   add_test(NAME fragment_simd_group COMMAND fragment_simd_group_test)
   set_tests_properties(fragment_simd_group PROPERTIES LABELS render TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=2")
 endif()
+
+# Arvo's closed form at high Phong exponents in one SIMD group (arvo_queries.comp, resolved and
+# embedded like the query shaders): a regression test of the same loop limit. Label render.
+if(SHCLIP_BUILD_TESTS)
+  set(arvo_embedded ${generated}/arvo_queries_gl_source.cpp)
+  add_custom_command(
+    OUTPUT ${arvo_embedded}
+    COMMAND $<TARGET_FILE:shclip-resolve-glsl-includes> -I ${glsl_dir} ${CMAKE_CURRENT_SOURCE_DIR}/arvo_queries.comp
+            -o ${generated}/arvo_queries.resolved.comp
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/arvo_queries.resolved.comp -DOUTPUT=${arvo_embedded}
+            -DNAME=kArvoQueriesGlslSource -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arvo_queries.comp ${glsl_files} shclip-resolve-glsl-includes
+            ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    COMMENT "Resolving the includes of arvo_queries.comp for OpenGL"
+    VERBATIM)
+  add_executable(arvo_loop_limit_test arvo_loop_limit_test.cpp ${arvo_embedded})
+  target_include_directories(arvo_loop_limit_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(arvo_loop_limit_test PRIVATE shclip_gpu_compute GTest::gtest_main)
+  target_compile_options(arvo_loop_limit_test PRIVATE -Wall -Wextra -Wpedantic)
+  add_test(NAME arvo_loop_limit COMMAND arvo_loop_limit_test)
+  set_tests_properties(arvo_loop_limit PROPERTIES LABELS render TIMEOUT 900 ENVIRONMENT "LP_NUM_THREADS=2")
+endif()

@@ -73,7 +73,8 @@
 // Cost: the forward recurrence n steps per edge; the tail series, by construction, about 9 n at
 // most: on an edge summed upwards n + 2M steps, M ~ ln(eps) / (2 ln t_max) < 4 n when T < eps^(1/8),
 // on one summed downwards n + ln(eps) / ln(p / c) < 9 n; the cubature 36 parts^2 nodes per fan
-// triangle.
+// triangle. The GLSL port (glsl/shclip/arvo_phong.glsl) takes the same steps, 16 per loop
+// iteration: Mesa's CPU drivers end a shader's loops after 65535 iterations (glsl/README.md).
 //
 // Polygons: as spherical_polygon.h (3..32 vertices as input; up to 72 after two clips); they must
 // lie in an open hemisphere (every planar light seen from a point off its plane), as the clipper
