@@ -519,7 +519,7 @@ std::vector<StabilityIntegrator> cpu_stability_integrators() {
   return integrators;
 }
 
-std::vector<StabilityTarget> stability_targets(const std::string& glsl_legendre_name) {
+std::vector<StabilityTarget> stability_targets(const std::vector<std::string>& glsl_legendre_names) {
   std::vector<StabilityTarget> targets;
   targets.push_back({"Legendre double <= 1e-10 for N <= 30", "legendre", "double", 30,
                      [](const StabilityCase&) { return 1e-10; }});
@@ -527,7 +527,8 @@ std::vector<StabilityTarget> stability_targets(const std::string& glsl_legendre_
   const std::string float_description =
       "Legendre float <= 1e-4 for N <= 16 (slivers thinner than 1e-3 rad: <= 1e-2)";
   targets.push_back({float_description, "legendre", "float", 16, float_bound});
-  if (!glsl_legendre_name.empty()) targets.push_back({float_description, glsl_legendre_name, "float", 16, float_bound});
+  for (const std::string& name : glsl_legendre_names)
+    targets.push_back({float_description, name, "float", 16, float_bound});
   return targets;
 }
 

@@ -101,6 +101,8 @@ struct StabilityIntegrator {
   // Set for an integrator that is listed but not run here (e.g. GLSL on OpenGL / Vulkan, which
   // needs a GPU): the reason, shown in the table instead of figures.
   std::string not_run_reason;
+  // Where a GPU column ran: the driver and device, and what it cost (empty for the CPU ones).
+  std::string device;
 };
 
 // The C++ reference's integrators, float and double: the public route (Legendre with the
@@ -157,10 +159,10 @@ struct StabilityTarget {
 };
 // The targets: Legendre double <= 1e-10 for N <= 30 on every case; Legendre float <= 1e-4
 // for N <= 16 on every case except slivers thinner than 1e-3 rad, <= 1e-2 on those; for the
-// integrators named (the public route, and the GLSL library compiled as C++ under the name
-// `glsl_legendre_name`, if it is in the suite). No NaN/Inf applies to every integrator (checked
-// separately: any_failure_up_to).
-std::vector<StabilityTarget> stability_targets(const std::string& glsl_legendre_name);
+// integrators named (the public route, and each GLSL Legendre integrator of
+// `glsl_legendre_names` that is in the suite and run: the GLSL library compiled as C++, on OpenGL,
+// on Vulkan). No NaN/Inf applies to every integrator (checked separately: any_failure_up_to).
+std::vector<StabilityTarget> stability_targets(const std::vector<std::string>& glsl_legendre_names);
 
 // Whether a case judges a per-order limit (where a route breaks down with the order; the ZHF
 // guard's max_stable_order) in `precision`: not tiny or thin (where no boundary route is accurate

@@ -133,7 +133,9 @@ TEST(Stability, NoIntegratorGivesNanOrInfOrRejectsAValidCase) {
 
 TEST(Stability, TargetsAreMetOnEveryCase) {
   const StabilitySuite& s = suite();
-  const auto targets = stability_targets(glsl_as_cpp_available() ? kGlslAsCppLegendreName : "");
+  std::vector<std::string> glsl_legendre_names;
+  if (glsl_as_cpp_available()) glsl_legendre_names.push_back(kGlslAsCppLegendreName);
+  const auto targets = stability_targets(glsl_legendre_names);
   for (const StabilityTarget& target : targets) {
     const int index = s.index_of(target.integrator, target.precision);
     ASSERT_GE(index, 0) << target.integrator;

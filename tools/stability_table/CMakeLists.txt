@@ -1,11 +1,17 @@
 # shclip-stability-table: the stability suite's report (docs/stability.md, docs/stability.csv).
 #
-# shclip_stability_glsl: the suite's GLSL integrators. With GCC it compiles the GLSL library as C++
+# shclip_stability_glsl: the suite's GLSL integrators (as C++, and on the GPU drivers). With GCC it compiles the GLSL library as C++
 # through the shim of tests/glsl (glsl_shim_instance.inc, at SHCLIP_MAX_ORDER 24); other compilers
 # lack -fsingle-precision-constant (GLSL float literals), so there the GLSL columns are not run.
-add_library(shclip_stability_glsl STATIC glsl_integrators.cpp)
+add_library(shclip_stability_glsl STATIC glsl_integrators.cpp gpu_integrators.cpp)
 target_include_directories(shclip_stability_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shclip_stability_glsl PUBLIC shclip_testing)
+# The GPU columns (gpu_integrators.h) through host/gpu_compute's backends, where it is built (EGL,
+# Vulkan, glslangValidator); without it they are listed as not run.
+if(TARGET shclip_gpu_compute)
+  target_link_libraries(shclip_stability_glsl PRIVATE shclip_gpu_compute)
+  target_compile_definitions(shclip_stability_glsl PRIVATE SHCLIP_HAVE_GPU_COMPUTE)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_sources(shclip_stability_glsl PRIVATE glsl_shim_legendre_order24.cpp glsl_shim_zhf_order24.cpp)
   target_include_directories(shclip_stability_glsl PRIVATE ${PROJECT_SOURCE_DIR}/glsl ${PROJECT_SOURCE_DIR}/tests/glsl)

@@ -57,15 +57,6 @@ StabilityIntegrator glsl_as_cpp_integrator(const std::string& name, const GlslEn
 }
 #endif
 
-StabilityIntegrator not_run(const std::string& name) {
-  StabilityIntegrator integrator;
-  integrator.name = name;
-  integrator.precision = "float";
-  integrator.max_order = kStabilityMaxOrderFloat;
-  integrator.not_run_reason = "not run (needs a GPU; the GPU work adds it)";
-  return integrator;
-}
-
 }  // namespace
 
 bool glsl_as_cpp_available() {
@@ -86,8 +77,6 @@ std::vector<StabilityIntegrator> glsl_stability_integrators() {
       "glsl as c++, zhf", {stability_glsl_zhf::clip_to_hemisphere, stability_glsl_zhf::project,
                            stability_glsl_zhf::integrate_zonal_lobe}));
 #endif
-  integrators.push_back(not_run("glsl on opengl, legendre"));
-  integrators.push_back(not_run("glsl on vulkan, legendre"));
   return integrators;
 }
 

@@ -1,6 +1,5 @@
-// The GLSL integrators of the stability suite: the GLSL library compiled as C++ on the CPU (its own
-// float arithmetic, through the shim in tests/glsl), and the GPU columns (GLSL on OpenGL and
-// Vulkan), which are listed but not run here.
+// The GLSL integrators of the stability suite run on the CPU: the GLSL library compiled as C++ (its
+// own float arithmetic, through the shim in tests/glsl). The GPU columns: gpu_integrators.h.
 #pragma once
 
 #include <vector>
@@ -15,8 +14,7 @@ inline constexpr const char* kGlslAsCppLegendreName = "glsl as c++, legendre";
 // True when this build compiled the GLSL library as C++ (GCC: it needs -fsingle-precision-constant).
 bool glsl_as_cpp_available();
 
-// The GLSL-as-C++ integrators (Legendre and ZHF routes, float, orders 1..24), when available, then
-// the GLSL-on-OpenGL and GLSL-on-Vulkan columns, marked not run.
+// The GLSL-as-C++ integrators (Legendre and ZHF routes, float, orders 1..24), when available.
 std::vector<StabilityIntegrator> glsl_stability_integrators();
 
 }  // namespace shclip::testing

@@ -4,6 +4,9 @@
 // case, integrator, precision and order).
 //
 //   shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]
+//                          [--gpu-max-order N] [--no-gpu]
+// The GPU columns (GLSL on OpenGL and Vulkan) run where a driver starts (gpu_integrators.h);
+// elsewhere they are listed as not run, with the reason.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,12 +16,18 @@
 #include <vector>
 
 #include "glsl_integrators.h"
+#include "gpu_integrators.h"
 #include "shclip/polygon_integrator.h"
 #include "testing/stability_cases.h"
 
 namespace {
 
 using namespace shclip::testing;
+
+// The GPU columns' default largest order: the float target's 16. The shaders go to 24, but a CPU
+// driver's compile grows with the order tier: lavapipe took more than 15 minutes (2 busy cores)
+// for the order-16, 32-vertex tier of integrate_queries.comp.
+constexpr int kDefaultGpuMaxOrder = 16;
 
 std::string format_error(double error) {
   if (std::isinf(error)) return "inf";
@@ -76,6 +85,29 @@ std::vector<TargetOutcome> evaluate_targets(const StabilitySuite& suite, const s
   return outcomes;
 }
 
+// Where the GPU columns ran, and what a CPU driver's loop budget costs there.
+std::string gpu_section(const StabilitySuite& suite) {
+  std::ostringstream out;
+  out << "GPU columns:\n\n";
+  bool any_cpu_driver = false;
+  for (const StabilityIntegrator& integrator : suite.integrators) {
+    if (integrator.name != kGlslOnOpenGlLegendreName && integrator.name != kGlslOnVulkanLegendreName) continue;
+    out << "- `" << integrator.name << "`, orders 1.." << integrator.max_order << ": "
+        << (integrator.not_run_reason.empty() ? integrator.device : integrator.not_run_reason) << "\n";
+    any_cpu_driver = any_cpu_driver || is_cpu_driver_column(integrator);
+  }
+  if (any_cpu_driver)
+    out << "\nOn Mesa's CPU drivers (llvmpipe, lavapipe) every loop of a shader invocation shares one budget of "
+           "65535 iterations (glsl/README.md, \"CPU drivers stop loops after 65535 iterations\"), so the "
+           "backends compile the shader with SHCLIP_SMALL_POLYGON_LOOP_BUDGET = 32767: a polygon whose "
+           "small-polygon or thin-polygon rule would take more loop iterations than that takes the boundary "
+           "formulas instead, with their float error (~eps / r for a polygon of angular size r). That is what "
+           "these columns measure; a GPU driver has no such limit and takes the rule everywhere (the GLSL-as-C++ "
+           "column shows what the rule gives).\n";
+  out << "\n";
+  return out.str();
+}
+
 std::string markdown(const StabilitySuite& suite, const std::vector<StabilityTarget>& targets) {
   std::ostringstream out;
   out << "# Numerical stability suite\n\n"
@@ -93,9 +125,12 @@ std::string markdown(const StabilitySuite& suite, const std::vector<StabilityTar
          "Integrators: the C++ reference's public route (`legendre`: boundary formulas or the small-polygon and "
          "thin-polygon rules), Legendre by boundary formulas only, the ZHF route unguarded (boundary formulas) and "
          "through the public route (guarded), each in float and double; the GLSL library compiled as C++ (its "
-         "own float arithmetic, tests/glsl shim, SHCLIP_MAX_ORDER 24). GLSL on OpenGL and Vulkan is listed "
-         "as not run (it needs a GPU), and the LTC and Arvo baselines (Phong exponents up to 1e4, GGX roughness "
-         "down to 0.01) are not in this suite yet: each is one more StabilityIntegrator (stability_cases.h).\n\n";
+         "own float arithmetic, tests/glsl shim, SHCLIP_MAX_ORDER 24); and the same GLSL on this machine's "
+         "OpenGL and Vulkan drivers (tools/stability_table/gpu_integrators.h: glsl/examples/integrate_queries.comp "
+         "through host/gpu_compute's backends, one dispatch per backend, each case's queries in SIMD groups of "
+         "their own). The LTC and Arvo baselines (Phong exponents up to 1e4, GGX roughness down to 0.01) are not "
+         "in this suite yet: each is one more StabilityIntegrator (stability_cases.h).\n\n";
+  out << gpu_section(suite);
 
   // Targets.
   out << "## Targets\n\n| target | integrator | result | cases above the target | worst case | its error |\n"
@@ -283,6 +318,8 @@ int main(int argc, char** argv) {
   std::string csv_path = SHCLIP_SOURCE_DIR "/docs/stability.csv";
   StabilitySuiteOptions options;
   options.show_progress = true;
+  GpuStabilityOptions gpu_options;
+  gpu_options.max_order = kDefaultGpuMaxOrder;
   std::string case_filter;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -297,17 +334,28 @@ int main(int argc, char** argv) {
     else if (flag == "--csv") csv_path = value();
     else if (flag == "--threads") options.threads = std::atoi(value().c_str());
     else if (flag == "--cases") case_filter = value();
+    else if (flag == "--gpu-max-order") {
+      gpu_options.max_order = std::atoi(value().c_str());
+      if (gpu_options.max_order < 1 || gpu_options.max_order > kStabilityMaxOrderFloat) {
+        std::fprintf(stderr, "shclip-stability-table: --gpu-max-order must be 1..%d\n", kStabilityMaxOrderFloat);
+        return 2;
+      }
+    } else if (flag == "--no-gpu") gpu_options.run = false;
     else if (flag == "--help" || flag == "-h") {
       std::printf(
           "usage: shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]\n"
+          "                              [--gpu-max-order N] [--no-gpu]\n"
           "Runs the numerical stability suite: every named hard case (cpu_reference/testing/stability_cases.h)\n"
           "against the ground truth, with every CPU integrator (Legendre and ZHF, float and double, the public\n"
           "route and boundary formulas only) at orders 1..40 (double) and 1..24 (float), and the GLSL library\n"
           "compiled as C++. Writes a Markdown report (default %s/docs/stability.md) and a CSV of every\n"
           "case/integrator/precision/order (default %s/docs/stability.csv). Progress goes to stderr.\n"
           "  --threads T        worker threads (default: one per hardware thread)\n"
-          "  --cases SUBSTRING  only the cases whose name contains SUBSTRING (for quick looks)\n",
-          SHCLIP_SOURCE_DIR, SHCLIP_SOURCE_DIR);
+          "  --cases SUBSTRING  only the cases whose name contains SUBSTRING (for quick looks)\n"
+          "  --gpu-max-order N  the GPU columns (GLSL on OpenGL and Vulkan, Legendre) at orders 1..N (default %d;\n"
+          "                     1..24; a CPU driver's shader compile grows with the order tier 8, 16, 24)\n"
+          "  --no-gpu           list the GPU columns as not run (they run where a driver starts)\n",
+          SHCLIP_SOURCE_DIR, SHCLIP_SOURCE_DIR, kDefaultGpuMaxOrder);
       return 0;
     } else {
       std::fprintf(stderr, "shclip-stability-table: unknown option %s (see --help)\n", flag.c_str());
@@ -318,9 +366,16 @@ int main(int argc, char** argv) {
     options.case_filter = [case_filter](const StabilityCase& c) { return c.name.find(case_filter) != std::string::npos; };
   std::vector<StabilityIntegrator> integrators = cpu_stability_integrators();
   for (StabilityIntegrator& integrator : glsl_stability_integrators()) integrators.push_back(std::move(integrator));
-  const StabilitySuite suite = run_stability_suite(stability_cases(), std::move(integrators), options);
-  const std::vector<StabilityTarget> targets =
-      stability_targets(glsl_as_cpp_available() ? kGlslAsCppLegendreName : "");
+  const std::vector<StabilityCase> cases = stability_cases();
+  gpu_options.show_progress = true;
+  for (StabilityIntegrator& integrator : gpu_stability_integrators(cases, options.case_filter, gpu_options))
+    integrators.push_back(std::move(integrator));
+  std::vector<std::string> glsl_legendre_names;
+  if (glsl_as_cpp_available()) glsl_legendre_names.push_back(kGlslAsCppLegendreName);
+  for (const StabilityIntegrator& integrator : integrators)
+    if (integrator.not_run_reason.empty() && !integrator.device.empty()) glsl_legendre_names.push_back(integrator.name);
+  const StabilitySuite suite = run_stability_suite(cases, std::move(integrators), options);
+  const std::vector<StabilityTarget> targets = stability_targets(glsl_legendre_names);
   if (!write_file(markdown_path, markdown(suite, targets)) || !write_file(csv_path, csv(suite))) {
     std::fprintf(stderr, "shclip-stability-table: cannot write %s or %s\n", markdown_path.c_str(), csv_path.c_str());
     return 1;

@@ -1,0 +1,39 @@
+// The stability suite's GPU columns: the GLSL library's query shader (glsl/examples/
+// integrate_queries.comp, the Legendre integrator) on this machine's OpenGL and Vulkan drivers,
+// through host/gpu_compute's backends, with the loop budget those backends give CPU drivers
+// (SHCLIP_SMALL_POLYGON_LOOP_BUDGET, glsl/README.md). Every case and order is answered in one
+// dispatch per backend, up front (one shader compile per backend); each case's queries start a
+// new SIMD group of 8 invocations (padded), so no case shares a group's loop counter with another.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "testing/stability_cases.h"
+
+namespace shclip::testing {
+
+inline constexpr const char* kGlslOnOpenGlLegendreName = "glsl on opengl, legendre";
+inline constexpr const char* kGlslOnVulkanLegendreName = "glsl on vulkan, legendre";
+
+struct GpuStabilityOptions {
+  // The largest order run (1..24, the shaders' SHCLIP_MAX_ORDER): the shader is compiled for the
+  // smallest order tier (8, 16, 24) that covers it, and a CPU driver's compile time grows with it.
+  int max_order = 16;
+  bool run = true;  // false: the columns are listed as not run (with the reason)
+  bool show_progress = false;
+};
+
+// The GLSL-on-OpenGL and GLSL-on-Vulkan Legendre columns for `cases` (those passing
+// `case_filter`, if set), float, orders 1..max_order. A backend that cannot start (no driver, no
+// device, a build without host/gpu_compute) gives a column marked not run with the reason; its
+// device otherwise goes in StabilityIntegrator::device.
+std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<StabilityCase>& cases,
+                                                           const std::function<bool(const StabilityCase&)>& case_filter,
+                                                           const GpuStabilityOptions& options);
+
+// True for a GPU column that ran on one of Mesa's CPU drivers (llvmpipe, lavapipe), from its device.
+bool is_cpu_driver_column(const StabilityIntegrator& integrator);
+
+}  // namespace shclip::testing
