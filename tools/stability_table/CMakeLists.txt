@@ -31,3 +31,14 @@ add_custom_target(shclip-regenerate-stability-table
                                  --csv ${PROJECT_SOURCE_DIR}/docs/stability.csv
   USES_TERMINAL
   COMMENT "Running the stability suite and writing docs/stability.md and docs/stability.csv")
+
+# Bad GPU options are rejected at once with a message naming the problem, exit code 2 (label cli).
+if(SHCLIP_BUILD_TESTS)
+  add_test(NAME stability_table_rejects_bad_gpu_options
+    COMMAND sh -c "\"$0\" --gpu-backends metal 2>bad_backends.txt; test $? -eq 2 || exit 1; \
+grep -q 'gpu-backends takes gl, vulkan or gl,vulkan' bad_backends.txt || exit 1; \
+\"$0\" --gpu-max-order 25 2>bad_order.txt; test $? -eq 2 || exit 1; grep -q 'gpu-max-order must be 1..24' bad_order.txt"
+            $<TARGET_FILE:shclip-stability-table>
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(stability_table_rejects_bad_gpu_options PROPERTIES LABELS cli)
+endif()

@@ -143,10 +143,13 @@ std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<Sta
   std::vector<const StabilityCase*> selected;
   for (const StabilityCase& c : cases)
     if (!case_filter || case_filter(c)) selected.push_back(&c);
-  integrators.push_back(
-      run_backend(kGlslOnOpenGlLegendreName, selected, options, gpu::make_gl_compute_backend, "gl"));
-  integrators.push_back(
-      run_backend(kGlslOnVulkanLegendreName, selected, options, gpu::make_vulkan_compute_backend, "vulkan"));
+  const std::string not_asked = "not asked for (--gpu-backends)";
+  integrators.push_back(options.opengl ? run_backend(kGlslOnOpenGlLegendreName, selected, options,
+                                                     gpu::make_gl_compute_backend, "gl")
+                                       : not_run(kGlslOnOpenGlLegendreName, max_order, not_asked));
+  integrators.push_back(options.vulkan ? run_backend(kGlslOnVulkanLegendreName, selected, options,
+                                                     gpu::make_vulkan_compute_backend, "vulkan")
+                                       : not_run(kGlslOnVulkanLegendreName, max_order, not_asked));
 #else
   (void)cases;
   (void)case_filter;

@@ -22,6 +22,7 @@ struct GpuStabilityOptions {
   // smallest order tier (8, 16, 24) that covers it, and a CPU driver's compile time grows with it.
   int max_order = 16;
   bool run = true;  // false: the columns are listed as not run (with the reason)
+  bool opengl = true, vulkan = true;  // which backends run (the other is listed as not run)
   bool show_progress = false;
 };
 

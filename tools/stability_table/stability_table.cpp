@@ -4,7 +4,7 @@
 // case, integrator, precision and order).
 //
 //   shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]
-//                          [--gpu-max-order N] [--no-gpu]
+//                          [--gpu-max-order N] [--gpu-backends gl|vulkan|gl,vulkan] [--no-gpu]
 // The GPU columns (GLSL on OpenGL and Vulkan) run where a driver starts (gpu_integrators.h);
 // elsewhere they are listed as not run, with the reason.
 #include <cmath>
@@ -340,11 +340,22 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "shclip-stability-table: --gpu-max-order must be 1..%d\n", kStabilityMaxOrderFloat);
         return 2;
       }
-    } else if (flag == "--no-gpu") gpu_options.run = false;
+    } else if (flag == "--no-gpu") {
+      gpu_options.run = false;
+    } else if (flag == "--gpu-backends") {
+      const std::string list = value();
+      gpu_options.opengl = list == "gl" || list == "gl,vulkan" || list == "vulkan,gl";
+      gpu_options.vulkan = list == "vulkan" || list == "gl,vulkan" || list == "vulkan,gl";
+      if (!gpu_options.opengl && !gpu_options.vulkan) {
+        std::fprintf(stderr, "shclip-stability-table: --gpu-backends takes gl, vulkan or gl,vulkan, not '%s'\n",
+                     list.c_str());
+        return 2;
+      }
+    }
     else if (flag == "--help" || flag == "-h") {
       std::printf(
           "usage: shclip-stability-table [--markdown FILE] [--csv FILE] [--threads T] [--cases SUBSTRING]\n"
-          "                              [--gpu-max-order N] [--no-gpu]\n"
+          "                              [--gpu-max-order N] [--gpu-backends gl|vulkan|gl,vulkan] [--no-gpu]\n"
           "Runs the numerical stability suite: every named hard case (cpu_reference/testing/stability_cases.h)\n"
           "against the ground truth, with every CPU integrator (Legendre and ZHF, float and double, the public\n"
           "route and boundary formulas only) at orders 1..40 (double) and 1..24 (float), and the GLSL library\n"
@@ -354,6 +365,8 @@ int main(int argc, char** argv) {
           "  --cases SUBSTRING  only the cases whose name contains SUBSTRING (for quick looks)\n"
           "  --gpu-max-order N  the GPU columns (GLSL on OpenGL and Vulkan, Legendre) at orders 1..N (default %d;\n"
           "                     1..24; a CPU driver's shader compile grows with the order tier 8, 16, 24)\n"
+          "  --gpu-backends L   which GPU columns run: gl, vulkan or gl,vulkan (default; the other is listed\n"
+          "                     as not run)\n"
           "  --no-gpu           list the GPU columns as not run (they run where a driver starts)\n",
           SHCLIP_SOURCE_DIR, SHCLIP_SOURCE_DIR, kDefaultGpuMaxOrder);
       return 0;
