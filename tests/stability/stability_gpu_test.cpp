@@ -23,13 +23,22 @@ namespace {
 
 constexpr int kGpuMaxOrder = 16;
 
-// The cases where a CPU driver misses the float target, with the figure each column reaches
-// there for N <= 16 (measured on llvmpipe and lavapipe, Mesa 22.3.6).
+// The cases where a CPU driver misses the float target, with the figure reached there for N <= 16
+// (measured on llvmpipe, Mesa 22.3.6: shclip-stability-table --gpu-backends gl).
 struct KnownGap {
   std::string case_name;
   double reached;
 };
-const std::vector<KnownGap> kKnownGaps = {};
+// The thin-polygon rule (slivers, a light seen from just off its plane) and the small-polygon rule
+// on a 16-vertex star take more loop iterations than the budget at some orders, so those orders
+// take the boundary formulas: their errors are those of the C++ float "boundary formulas only"
+// column (docs/stability.md), not a corruption by the loop limit.
+const std::vector<KnownGap> kKnownGaps = {
+    {"tiny_concave_star_1e-8_sr", 4.52},       {"sliver_1e-6_rad", 4.18e-1},
+    {"needle_1e-6_rad", 2.85e-1},              {"long_sliver_1e-5_rad", 2.67e-2},
+    {"sliver_quad_1e-5_rad", 1.60e-2},         {"sliver_3e-3_rad", 1.01e-4},
+    {"shading_point_1e-6_off_light_plane", 3.93e-1},
+};
 
 const KnownGap* known_gap(const std::string& name) {
   for (const KnownGap& gap : kKnownGaps)
