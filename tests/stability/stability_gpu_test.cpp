@@ -77,7 +77,10 @@ TEST(StabilityGpu, FloatTargetIsMetOnEveryOtherCaseAndNoNanOrRejection) {
     for (const StabilityCaseResult& r : s.results) {
       const StabilityCase& c = *r.stability_case;
       const auto& series = r.measurements[i];
-      ASSERT_FALSE(series.empty()) << c.name;
+      if (series.empty()) {  // only a case that starts above the orders run (grazing_phong_20: N >= 21)
+        EXPECT_GT(c.min_order, kGpuMaxOrder) << c.name;
+        continue;
+      }
       EXPECT_FALSE(any_failure_up_to(series, kGpuMaxOrder)) << s.integrators[i].name << " on " << c.name;
       if (known_gap(c.name) && is_cpu_driver_column(s.integrators[i])) continue;
       EXPECT_LE(max_error_up_to(series, target.max_order), target.bound(c))

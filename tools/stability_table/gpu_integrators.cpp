@@ -143,7 +143,7 @@ std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<Sta
   std::vector<const StabilityCase*> selected;
   for (const StabilityCase& c : cases)
     if (!case_filter || case_filter(c)) selected.push_back(&c);
-  const std::string not_asked = "not asked for (--gpu-backends)";
+  const std::string not_asked = "not asked for: shclip-stability-table --gpu-backends";
   integrators.push_back(options.opengl ? run_backend(kGlslOnOpenGlLegendreName, selected, options,
                                                      gpu::make_gl_compute_backend, "gl")
                                        : not_run(kGlslOnOpenGlLegendreName, max_order, not_asked));

@@ -103,7 +103,12 @@ std::string gpu_section(const StabilitySuite& suite) {
            "small-polygon or thin-polygon rule would take more loop iterations than that takes the boundary "
            "formulas instead, with their float error (~eps / r for a polygon of angular size r). That is what "
            "these columns measure; a GPU driver has no such limit and takes the rule everywhere (the GLSL-as-C++ "
-           "column shows what the rule gives).\n";
+           "column shows what the rule gives). Where they miss the float target it is that fallback: their "
+           "figures there are those of the C++ float `legendre, boundary formulas only` column, and the test "
+           "`stability_gpu_known_gap` (label known-gap) asserts them. A CPU driver compiles the order-16, "
+           "32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache, lavapipe more than 15 "
+           "on a loaded 2-core machine): `--gpu-backends` picks the columns run, `--gpu-max-order` their "
+           "orders.\n";
   out << "\n";
   return out.str();
 }
