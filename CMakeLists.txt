@@ -28,6 +28,9 @@ if(SHCLIP_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+# Threads::Threads for every folder (the tools and the test support link it): found here, at the
+# top, so that its imported target is visible in all of them, tests on or off.
+find_package(Threads REQUIRED)
 if(SHCLIP_BUILD_TESTS)
   enable_testing()  # before any add_subdirectory, so every folder's tests register with ctest
 endif()

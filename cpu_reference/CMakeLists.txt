@@ -29,7 +29,6 @@ add_library(shclip_testing STATIC testing/accuracy_study.cpp testing/stability_c
             testing/baseline_stability.cpp)
 target_include_directories(shclip_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shclip_testing PUBLIC shclip)
-find_package(Threads REQUIRED)
 target_link_libraries(shclip_testing PUBLIC Threads::Threads)
 
 if(SHCLIP_BUILD_TESTS)
