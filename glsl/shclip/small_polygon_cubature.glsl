@@ -90,12 +90,17 @@ bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
 // invocations), and the whole group then computes wrong results without any error. Where it is
 // defined, a polygon whose rule would take more iterations uses the boundary formulas instead (in
 // float they lose ~eps / r on a polygon of angular size r). host/gpu_compute sets it for CPU drivers.
-// Loop iterations of one piece: 36 nodes, each summing the SH basis in place (its m and l loops,
-// N (N + 1) / 2 + N iterations), plus the walk to the next piece.
+// Loop iterations of one piece: 36 nodes, each summing the SH basis in place
+// (spherical_harmonics.glsl: N iterations of its m loop; for each m, bands m + 2 .. N - 1 four per
+// iteration, sum over k = 1 .. N - 2 of ceil(k / 4) = (q + 1)(2 q + r) with N - 2 = 4 q + r), one
+// more for the node loop, plus the walk to the next piece.
 #ifndef SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 #define SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 float shclip_small_polygon_piece_loop_iterations(int order) {
-  float node = float(order * (order + 1) / 2 + order + 1);
+  int bands = max(order - 2, 0);
+  int q = bands / SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION;
+  int r = bands % SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION;
+  float node = float(order + (q + 1) * (SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION * q / 2 + r) + 1);
   return float(SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS) * node + 64.0;
 }
 #endif

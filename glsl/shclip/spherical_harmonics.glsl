@@ -26,10 +26,32 @@ int shclip_spherical_harmonic_index(int band, int m) {
 //            b = sqrt(((l-1)^2-m^2)/(4(l-1)^2-1))   (the coefficients are generated tables);
 // the azimuthal factors sin^m(theta) cos(m phi) and sin^m(theta) sin(m phi) are the real and
 // imaginary parts of (x + i y)^m, so no trigonometric function is called. Summing in place
-// (the small-polygon rule's nodes) saves a loop over the N^2 values per call, which counts on CPU
-// drivers (small_polygon_cubature.glsl: SHCLIP_SMALL_POLYGON_LOOP_BUDGET).
+// (the small-polygon rule's nodes) saves a loop over the N^2 values per call, and the l loop takes
+// SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION bands per iteration (the same steps, in the
+// same order, as one per iteration): both count on CPU drivers, whose loops stop after 65535
+// iterations per invocation (small_polygon_cubature.glsl: SHCLIP_SMALL_POLYGON_LOOP_BUDGET).
 #ifndef SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
 #define SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
+#define SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION 4
+// Band `band` of the (fixed) m: Q(band, m) from Q(band - 1, m) and Q(band - 2, m) (band >= m + 2),
+// added with its azimuthal factors to the sums; nothing at or past the order.
+#define SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(band)                                                       \
+  if ((band) < order) {                                                                                \
+    vec2 ab = shclip_spherical_harmonic_recurrence[SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(band) + m]; \
+    float next = ab.x * (z * current - ab.y * previous);                                               \
+    previous = current;                                                                                \
+    current = next;                                                                                    \
+    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(band)                                                         \
+  }
+// Q(band, m) (`current`) times the azimuthal factors, added to the sums.
+#define SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(band)                                                     \
+  if (m == 0) {                                                                                        \
+    sums[shclip_spherical_harmonic_index(band, 0)] += weight * current;                                \
+  } else {                                                                                             \
+    float cosine_value = SHCLIP_SQRT2 * current * cos_part, sine_value = SHCLIP_SQRT2 * current * sin_part; \
+    sums[shclip_spherical_harmonic_index(band, m)] += weight * cosine_value;                           \
+    sums[shclip_spherical_harmonic_index(band, -m)] += weight * sine_value;                            \
+  }
 void shclip_add_weighted_spherical_harmonics(int order, vec3 direction, float weight,
                                              inout float sums[SHCLIP_MAX_COEFFICIENT_COUNT]) {
   if (!(order >= 1 && order <= SHCLIP_MAX_ORDER)) return;
@@ -44,23 +66,17 @@ void shclip_add_weighted_spherical_harmonics(int order, vec3 direction, float we
       cos_part = next_cos;
     }
     float previous = 0.0, current = diagonal;  // Q(l-1,m), Q(l,m) starting at l = m
-    for (int l = m; l < order; ++l) {
-      if (l == m + 1) {
-        previous = current;
-        current = shclip_spherical_harmonic_first_off_diagonal[m] * z * previous;
-      } else if (l > m + 1) {
-        vec2 ab = shclip_spherical_harmonic_recurrence[SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(l) + m];
-        float next = ab.x * (z * current - ab.y * previous);
-        previous = current;
-        current = next;
-      }
-      if (m == 0) {
-        sums[shclip_spherical_harmonic_index(l, 0)] += weight * current;
-      } else {
-        float cosine_value = SHCLIP_SQRT2 * current * cos_part, sine_value = SHCLIP_SQRT2 * current * sin_part;
-        sums[shclip_spherical_harmonic_index(l, m)] += weight * cosine_value;
-        sums[shclip_spherical_harmonic_index(l, -m)] += weight * sine_value;
-      }
+    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(m)
+    if (m + 1 < order) {
+      previous = current;
+      current = shclip_spherical_harmonic_first_off_diagonal[m] * z * previous;
+      SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(m + 1)
+    }
+    for (int l = m + 2; l < order; l += SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION) {
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l)
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 1)
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 2)
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 3)
     }
   }
 }

@@ -29,14 +29,15 @@ struct KnownGap {
   std::string case_name;
   double reached;
 };
-// The thin-polygon rule (slivers, a light seen from just off its plane) and the small-polygon rule
-// on a 16-vertex star take more loop iterations than the budget at some orders, so those orders
-// take the boundary formulas: their errors are those of the C++ float "boundary formulas only"
-// column (docs/stability.md), not a corruption by the loop limit.
+// The thin-polygon rule on long slivers (a light seen from just off its plane among them) takes
+// more loop iterations than the budget at some orders, so those orders take the boundary formulas:
+// their errors are those of the C++ float "boundary formulas only" column (docs/stability.md), not
+// a corruption by the loop limit. (Since the SH basis sum runs four bands per loop iteration, the
+// 16-vertex tiny star, the 1e-6 rad sliver and needle and the 3e-3 rad sliver fit the budget and
+// meet the target.)
 const std::vector<KnownGap> kKnownGaps = {
-    {"tiny_concave_star_1e-8_sr", 4.52},       {"sliver_1e-6_rad", 4.18e-1},
-    {"needle_1e-6_rad", 2.85e-1},              {"long_sliver_1e-5_rad", 2.67e-2},
-    {"sliver_quad_1e-5_rad", 1.60e-2},         {"sliver_3e-3_rad", 1.01e-4},
+    {"long_sliver_1e-5_rad", 2.67e-2},
+    {"sliver_quad_1e-5_rad", 1.60e-2},
     {"shading_point_1e-6_off_light_plane", 3.93e-1},
 };
 
