@@ -12,5 +12,10 @@ target_link_libraries(gpu_parity_test PRIVATE shclip_gpu_compute shclip_testing 
 target_compile_options(gpu_parity_test PRIVATE -Wall -Wextra -Wpedantic)
 # One process for every case (the shaders are compiled once per backend and tier); the first run
 # on a machine compiles them (minutes on 2 cores), Mesa's disk cache makes later runs fast.
-add_test(NAME gpu_parity COMMAND gpu_parity_test)
+add_test(NAME gpu_parity COMMAND gpu_parity_test --gtest_filter=GpuParity.*)
 set_tests_properties(gpu_parity PROPERTIES LABELS parity TIMEOUT 1500 ENVIRONMENT "LP_NUM_THREADS=2")
+# The queries where a CPU driver misses the target (gpu_parity_test.cpp, kParityKnownGaps), each
+# alone, the figure reached asserted.
+add_test(NAME gpu_parity_known_gap COMMAND gpu_parity_test --gtest_filter=KnownGap.*)
+set_tests_properties(gpu_parity_known_gap PROPERTIES LABELS known-gap DEPENDS gpu_parity TIMEOUT 1500
+                     ENVIRONMENT "LP_NUM_THREADS=2")
