@@ -32,6 +32,7 @@ endfunction()
 add_subdirectory(scene)
 add_subdirectory(features)  # the effects a scene calls for, the render plan (issue 7)
 add_subdirectory(image)
+add_subdirectory(environment)  # environment maps for portals (issue 7): projection, product matrix
 add_subdirectory(raycast)
 add_subdirectory(brdf_sh)
 add_subdirectory(reference)  # the `reference` method: exact unshadowed images on the CPU

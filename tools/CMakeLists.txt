@@ -9,6 +9,7 @@ add_subdirectory(generate_glsl_tables)
 add_subdirectory(fit_ltc)
 add_subdirectory(generate_brdf_sh_table)
 add_subdirectory(make_scenes)
+add_subdirectory(make_environments)
 add_subdirectory(gpu_compile_probe)
 
 if(SHCLIP_BUILD_BENCHMARKS)
