@@ -59,6 +59,7 @@ SceneFeatureSet reference_renderer_features() {
   SceneFeatureSet features = deferred_renderer_features();
   features.add(SceneFeature::emitters);
   features.add(SceneFeature::medium);
+  features.add(SceneFeature::portals);  // host/reference/portal_integral.h
   return features;
 }
 

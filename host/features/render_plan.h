@@ -11,7 +11,7 @@
 // gbuffer and lighting are always there; a pass is listed only when its feature is present.
 //
 // The deferred renderers (OpenGL, Vulkan) draw polygon-lights, diffuse and glossy today, the CPU
-// reference and OpenGL's sh methods emitters too. make_renderer_plan rejects a scene that marks an effect the renderer
+// reference and OpenGL's sh methods emitters, medium and portals too. make_renderer_plan rejects a scene that marks an effect the renderer
 // cannot draw yet with NotImplementedYet, and drops `shadows` from the plan it returns: those
 // renderers are unshadowed by definition (host/render/README.md), which shclip-render says in a
 // warning for such a scene.
@@ -52,7 +52,7 @@ const char* scene_feature_define(SceneFeature feature);
 RenderPlan make_render_plan(const SceneFeatureSet& features);
 
 // The features the deferred renderers draw today (polygon-lights, diffuse, glossy) and those of
-// the CPU reference (the same and emitters).
+// the CPU reference (the same and emitters, medium, portals; not portals in a medium).
 SceneFeatureSet deferred_renderer_features();
 SceneFeatureSet reference_renderer_features();
 

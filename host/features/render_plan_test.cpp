@@ -61,15 +61,17 @@ TEST(RenderPlan, TheDeferredRenderersRejectEffectsTheyCannotDrawYet) {
   }
 }
 
-TEST(RenderPlan, TheReferenceDrawsEmittersAndMediaButNotPortals) {
+TEST(RenderPlan, TheReferenceDrawsEmittersMediaAndPortals) {
   const RenderPlan plan = make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::diffuse},
                                              reference_renderer_features(), "the reference");
   EXPECT_EQ(plan.shader_defines, (std::vector<std::string>{"SHCLIP_FEATURE_EMITTERS"}));
   const RenderPlan medium = make_renderer_plan(SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::medium},
                                                reference_renderer_features(), "the reference");
   EXPECT_TRUE(medium.has_pass(RenderPass::ray_march));
-  EXPECT_THROW(make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::portals},
-                                  reference_renderer_features(), "the reference"),
+  const RenderPlan portals = make_renderer_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::portals},
+                                                reference_renderer_features(), "the reference");
+  EXPECT_TRUE(portals.has_pass(RenderPass::environment_projection));
+  EXPECT_THROW(make_deferred_renderer_plan(SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::portals}, "the test"),
                NotImplementedYet);
   EXPECT_FALSE(deferred_renderer_features().has(SceneFeature::emitters));
 }

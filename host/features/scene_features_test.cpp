@@ -40,6 +40,8 @@ TEST(SceneFeatures, AssetScenes) {
   EXPECT_EQ(features_of("diffuse_quad.gltf"), "polygon-lights\ndiffuse\n");
   // diffuse_quad in Henyey-Greenstein fog (SHCLIP_medium).
   EXPECT_EQ(features_of("fog_quad.gltf"), "polygon-lights\nmedium\ndiffuse\n");
+  // diffuse_quad's floor under a skylight portal onto the sky (SHCLIP_portal), no light.
+  EXPECT_EQ(features_of("portal_window.gltf"), "portals\ndiffuse\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

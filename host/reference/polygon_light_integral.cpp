@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -139,15 +140,31 @@ GgxMaterial<long double> reference_brdf_material(const Material& material) {
   }
 }
 
-LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPoint& point,
-                                      const ground_truth::QuadratureOptions& options) {
+namespace {
+
+// What arrives along a direction l of the shading frame: the radiance per channel, and a factor
+// the caller may apply to cos(theta_l) (a light's emission profile) in place of the radiance, so
+// that a light's integrand is computed exactly as it always was.
+using IncomingRadiance = std::function<void(const LongVector& direction, std::array<long double, 3>& radiance,
+                                            long double& cosine)>;
+using IncomingRadianceMaker = std::function<IncomingRadiance(const ShadingFrame<long double>& frame)>;
+
+// The integral of L_in(l) f(v, l) cos(theta_l) over the polygon (world-space vertices,
+// counter-clockwise seen from its front; front_normal and plane_point its plane) seen from the
+// point and clipped to its hemisphere, by the rules of integrate_polygon_light (sidedness, the
+// view below the horizon, the shells about the glossy peak).
+LightIntegral integrate_incoming_radiance_over_polygon(const std::vector<glm::dvec3>& polygon_vertices,
+                                                       const glm::dvec3& front_normal, const glm::dvec3& plane_point,
+                                                       bool two_sided, const ShadingPoint& point,
+                                                       const IncomingRadianceMaker& make_incoming,
+                                                       const ground_truth::QuadratureOptions& options) {
   if (!is_finite_nonzero(point.normal)) throw InvalidInput("shading point: the normal must be finite and non-zero");
   if (!is_finite_nonzero(point.view_direction))
     throw InvalidInput("shading point: the view direction must be finite and non-zero");
   // The side of the light's plane the point is on: the sign of the polygon's solid angle.
-  const double plane_offset = glm::dot(light.front_normal, point.position - light.centroid);
+  const double plane_offset = glm::dot(front_normal, point.position - plane_point);
   const bool front_side = plane_offset > 0.0;
-  if (plane_offset == 0.0 || (!front_side && !light.two_sided)) return {};
+  if (plane_offset == 0.0 || (!front_side && !two_sided)) return {};
 
   // The frame of the point: +z the normal, the view in the xz-plane (right-handed, so a rotation:
   // orientations are kept). Every direction below is in this frame.
@@ -158,30 +175,26 @@ LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPo
 
   // The light's vertices seen from the point, in the order that faces it (reversed on the back of
   // a two-sided light), then clipped to the horizon z >= 0.
-  const std::size_t count = light.vertices.size();
+  const std::size_t count = polygon_vertices.size();
   std::vector<Vector3<double>> directions(count);
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t source = front_side ? i : count - 1 - i;
-    directions[i] = Vector3<double>(frame.to_local(long_vector(light.vertices[source] - point.position)));
+    directions[i] = Vector3<double>(frame.to_local(long_vector(polygon_vertices[source] - point.position)));
   }
   const SphericalPolygon<double> clipped = clip_polygon_to_hemisphere(
       make_spherical_polygon<double>(std::span<const Vector3<double>>(directions)), Vector3<double>(0, 0, 1));
   if (clipped.empty()) return {};
 
   const GgxMaterial<long double>& material = point.material;
-  const std::array<long double, 3> radiance = {light.radiance.r, light.radiance.g, light.radiance.b};
-  // A band-limited emitter (scene_effects.h; one-sided, so the point is in front): the radiance
-  // leaving the light towards the point along -l is scaled by the profile of cos = -l . n.
-  const bool has_profile = !light.emission_profile.empty();
-  const LongVector light_normal = frame.to_local(normalize(long_vector(light.front_normal)));
+  const IncomingRadiance incoming = make_incoming(frame);
   const ground_truth::Integrand integrand = [&](const ground_truth::Direction& direction, long double* values) {
-    // L_light f(v, l) cos(theta_l), per channel; f is 0 below the horizon (rounding at the clipped
+    // L_in f(v, l) cos(theta_l), per channel; f is 0 below the horizon (rounding at the clipped
     // edge), where the integrand's limit is 0 too.
     const LongVector brdf = point.brdf == ReferenceBrdf::phong ? phong_brdf(material, point.phong_exponent, view, direction)
                                                                : evaluate_brdf(material, view, direction);
     long double cosine = direction.z > 0 ? direction.z : 0.0L;
-    if (has_profile)
-      cosine *= evaluate_zonal_emission_profile(light.emission_profile, static_cast<double>(-dot(direction, light_normal)));
+    std::array<long double, 3> radiance;
+    incoming(direction, radiance, cosine);
     values[0] = radiance[0] * brdf.x * cosine;
     values[1] = radiance[1] * brdf.y * cosine;
     values[2] = radiance[2] * brdf.z * cosine;
@@ -214,6 +227,46 @@ LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPo
     pieces.add(clipped);
   }
   return pieces.sum();
+}
+
+}  // namespace
+
+LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPoint& point,
+                                      const ground_truth::QuadratureOptions& options) {
+  const std::array<long double, 3> radiance = {light.radiance.r, light.radiance.g, light.radiance.b};
+  // A band-limited emitter (scene_effects.h; one-sided, so the point is in front): the radiance
+  // leaving the light towards the point along -l is scaled by the profile of cos = -l . n.
+  const bool has_profile = !light.emission_profile.empty();
+  const IncomingRadianceMaker make_incoming = [&](const ShadingFrame<long double>& frame) -> IncomingRadiance {
+    const LongVector light_normal = frame.to_local(normalize(long_vector(light.front_normal)));
+    return [&radiance, &light, has_profile, light_normal](const LongVector& direction,
+                                                          std::array<long double, 3>& incoming, long double& cosine) {
+      incoming = radiance;
+      if (has_profile)
+        cosine *= evaluate_zonal_emission_profile(light.emission_profile, static_cast<double>(-dot(direction, light_normal)));
+    };
+  };
+  return integrate_incoming_radiance_over_polygon(light.vertices, light.front_normal, light.centroid, light.two_sided,
+                                                  point, make_incoming, options);
+}
+
+LightIntegral integrate_directional_radiance_over_polygon(const std::vector<glm::dvec3>& vertices,
+                                                          const glm::dvec3& front_normal, const ShadingPoint& point,
+                                                          const DirectionalRadiance& radiance,
+                                                          const ground_truth::QuadratureOptions& options) {
+  if (vertices.size() < 3) throw InvalidInput("a polygon of " + std::to_string(vertices.size()) + " vertices");
+  glm::dvec3 plane_point(0.0);  // any point of the plane: the vertex mean
+  for (const glm::dvec3& vertex : vertices) plane_point += vertex / static_cast<double>(vertices.size());
+  const IncomingRadianceMaker make_incoming = [&](const ShadingFrame<long double>& frame) -> IncomingRadiance {
+    return [&radiance, frame](const LongVector& direction, std::array<long double, 3>& incoming, long double&) {
+      const LongVector world = frame.tangent * direction.x + frame.bitangent * direction.y + frame.normal * direction.z;
+      const glm::dvec3 value = radiance(glm::dvec3(static_cast<double>(world.x), static_cast<double>(world.y),
+                                                   static_cast<double>(world.z)));
+      incoming = {value.x, value.y, value.z};
+    };
+  };
+  return integrate_incoming_radiance_over_polygon(vertices, front_normal, plane_point, false, point, make_incoming,
+                                                  options);
 }
 
 }  // namespace shclip::host

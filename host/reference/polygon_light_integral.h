@@ -27,6 +27,9 @@
 // gives 0, as the shared BRDF is 0 there.
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 #include "material.h"
@@ -82,5 +85,16 @@ GgxMaterial<long double> reference_brdf_material(const Material& material, Refer
 // normal or view direction.
 LightIntegral integrate_polygon_light(const PolygonLight& light, const ShadingPoint& point,
                                       const ground_truth::QuadratureOptions& options = reference_quadrature_options());
+
+// The radiance arriving from far away along a world direction w (unit, from the point outwards),
+// per linear RGB channel: an environment map seen through a portal (portal_integral.h).
+using DirectionalRadiance = std::function<glm::dvec3(const glm::dvec3& world_direction)>;
+// The same integral with L_light E(-l . n_light) replaced by radiance(l), over a one-sided polygon
+// (world-space vertices, counter-clockwise seen from its front, 3 or more; front_normal its unit
+// normal towards the front): 0 for a point behind or in its plane. Throws InvalidInput as above
+// and for fewer than 3 vertices.
+LightIntegral integrate_directional_radiance_over_polygon(
+    const std::vector<glm::dvec3>& vertices, const glm::dvec3& front_normal, const ShadingPoint& point,
+    const DirectionalRadiance& radiance, const ground_truth::QuadratureOptions& options = reference_quadrature_options());
 
 }  // namespace shclip::host

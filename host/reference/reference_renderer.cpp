@@ -11,6 +11,7 @@
 #include "emitter_visibility.h"
 #include "medium_scattering.h"
 #include "parallel_rows.h"
+#include "portal_integral.h"
 #include "render_plan.h"
 #include "scene_effects.h"
 #include "shclip/errors.h"
@@ -56,7 +57,8 @@ std::vector<PixelMaterial> checked_materials(const GBuffer& gbuffer, const Scene
 // The sum over the scene's lights, in their order, at a surface pixel of the G-buffer.
 LightIntegral shade_surface_pixel(const Scene& scene, const GBuffer& gbuffer, std::size_t pixel,
                                   const PixelMaterial& material, ReferenceBrdf brdf,
-                                  const ground_truth::QuadratureOptions& quadrature) {
+                                  const ground_truth::QuadratureOptions& quadrature, const PortalLighting& portals,
+                                  const ground_truth::QuadratureOptions& portal_quadrature) {
   const ShadingPoint point{glm::dvec3(gbuffer.position[pixel]), glm::dvec3(gbuffer.normal[pixel]),
                            glm::dvec3(gbuffer.view_direction[pixel]), material.material, brdf,
                            material.phong_exponent};
@@ -67,6 +69,12 @@ LightIntegral shade_surface_pixel(const Scene& scene, const GBuffer& gbuffer, st
     const double transmittance = scene.medium ? light_transmittance_at_centre(*scene.medium, light, point.position) : 1.0;
     sum.radiance += transmittance * integral.radiance;
     sum.error_estimate += transmittance * integral.error_estimate;
+    sum.integrand_evaluations += integral.integrand_evaluations;
+  }
+  if (!scene.portals.empty()) {  // the environment through the portals (portal_integral.h)
+    const LightIntegral integral = integrate_portals(scene, portals, point, portal_quadrature);
+    sum.radiance += integral.radiance;
+    sum.error_estimate += integral.error_estimate;
     sum.integrand_evaluations += integral.integrand_evaluations;
   }
   return sum;
@@ -82,6 +90,9 @@ double largest_channel(const RgbImage& image, std::size_t pixel) {
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options) {
   // An effect this renderer cannot draw yet is an error, never ignored (render_plan.h).
   make_renderer_plan(derive_scene_features(scene), reference_renderer_features(), "the CPU reference renderer");
+  if (scene.medium && !scene.portals.empty())
+    throw NotImplementedYet("the scene calls for portals in a medium: not implemented yet in the CPU reference renderer");
+  const PortalLighting portals = prepare_portal_lighting(scene, options.environment_order);
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
   const AxisAlignedBox region = medium_region(scene);
@@ -115,7 +126,7 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
       } else if (gbuffer.hit[pixel]) {
         const LightIntegral shading = shade_surface_pixel(
             scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], options.brdf,
-            options.quadrature);
+            options.quadrature, portals, options.portal_quadrature);
         radiance = shading.radiance;
         render.pixel_kind[pixel] = PixelKind::surface;
         render.error_estimate[pixel] = static_cast<float>(shading.error_estimate);
@@ -167,6 +178,7 @@ FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GB
   if (scene.medium)
     throw InvalidInput("the check against the finer quadrature covers scenes without a medium only");
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, brdf);
+  const PortalLighting portals = prepare_portal_lighting(scene);
   std::vector<std::size_t> surface;
   std::size_t worst = 0;
   double worst_relative = -1.0;
@@ -189,7 +201,8 @@ FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GB
   const auto shade = [&](int i) {
     const std::size_t pixel = chosen[static_cast<std::size_t>(i)];
     fine[static_cast<std::size_t>(i)] = shade_surface_pixel(
-        scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], brdf, finer);
+        scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], brdf, finer, portals,
+        finer);
   };
   for_each_row_in_parallel(static_cast<int>(chosen.size()), thread_count, shade, {});
 

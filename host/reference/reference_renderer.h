@@ -12,7 +12,9 @@
 //   - in a scene with a medium (medium_scattering.h), each light's contribution to a surface is
 //     attenuated by the transmittance from the light's centre, every pixel's radiance by the
 //     transmittance along the eye ray's part inside the medium's region (up to the surface or the
-//     light it sees, or to the region's exit), and the in-scattering of that part is added.
+//     light it sees, or to the region's exit), and the in-scattering of that part is added;
+//   - a surface hit also gets the environment through the scene's portals (portal_integral.h;
+//     not in a medium: NotImplementedYet).
 // Each pixel's error estimate is the sum over its lights of the quadrature's estimates (a bound
 // on |error| of each of its channels, in radiance units); emitter and background pixels have 0.
 //
@@ -27,6 +29,7 @@
 #include "gbuffer.h"
 #include "medium_scattering.h"
 #include "polygon_light_integral.h"
+#include "portal_integral.h"
 #include "rgb_image.h"
 #include "scene.h"
 #include "shclip/ground_truth.h"
@@ -40,6 +43,11 @@ struct ReferenceRenderOptions {
   ReferenceBrdf brdf = ReferenceBrdf::ggx;
   // A scene with a medium (medium_scattering.h): the quadrature along the eye rays.
   MediumQuadratureOptions medium;
+  // A scene with portals (portal_integral.h): their quadrature, and the environment integrated:
+  // 0 the maps themselves (bilinear), M > 0 their order-M SH projections (the truncation an SH
+  // method makes, measured against the maps).
+  ground_truth::QuadratureOptions portal_quadrature = portal_quadrature_options();
+  int environment_order = 0;
   // Called after each finished row with (rows finished, total rows), from the worker threads but
   // never concurrently and with a rising count; may be empty (RenderProgressPrinter fits).
   std::function<void(int, int)> progress;
@@ -64,7 +72,8 @@ struct ReferenceRender {
 // Shades a G-buffer of the scene (render_gbuffer of the same scene and size). Throws InvalidInput
 // for a material that a pixel uses and the reference cannot integrate (roughness 0, see
 // reference_brdf_material), or a G-buffer whose arrays do not match its size or the scene, and
-// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (portals);
+// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (portals
+// in a medium), and the environment map's errors (environment_map.h);
 // shadows are not drawn (the image is unshadowed by definition).
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options = {});
 // The same, ray casting the G-buffer first (with options.thread_count threads).

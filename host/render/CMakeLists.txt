@@ -15,6 +15,7 @@ endif()
 set(render_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${render_generated})
 file(GLOB_RECURSE render_glsl_library CONFIGURE_DEPENDS ${SHCLIP_GLSL_INCLUDE_DIR}/shclip/*.glsl
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl
      ${PROJECT_SOURCE_DIR}/host/monte_carlo/shaders/*.glsl)
 function(shclip_embed_glsl_shader source symbol out_variable)
   get_filename_component(name ${source} NAME)
@@ -42,7 +43,8 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRend
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/ray_march.frag kRenderRayMarchFragmentSource render_shader_sources)
 
 shclip_add_host_library(shclip_host_render
-  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp lighting_shader_variant.cpp gl_deferred_renderer.cpp
+  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp portal_render_data.cpp
+  lighting_shader_variant.cpp gl_deferred_renderer.cpp
   error_heat_map.cpp roughness_range.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
@@ -68,7 +70,8 @@ if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test
-                    gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test render_tool_test)
+                    gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test gl_deferred_renderer_portal_test
+                    render_tool_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")

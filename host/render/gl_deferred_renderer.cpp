@@ -15,6 +15,7 @@
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
 #include "lighting_shader_variant.h"
+#include "portal_render_data.h"
 #include "shclip/spherical_harmonic_product.h"
 #include "render_scene_data.h"
 #include "shclip/errors.h"
@@ -86,10 +87,22 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   SceneFeatureSet drawn = deferred_renderer_features();
   drawn.add(SceneFeature::emitters);
   drawn.add(SceneFeature::medium);  // with the sh methods (render)
+  drawn.add(SceneFeature::portals);  // with the sh methods (render), not in a medium
   plan_ = make_renderer_plan(derive_scene_features(scene), drawn, "the OpenGL deferred renderer");
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
       emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));
+  const bool portals = plan_.features.has(SceneFeature::portals);
+  if (portals && plan_.features.has(SceneFeature::medium))
+    throw NotImplementedYet("the scene calls for portals in a medium: not implemented yet in the OpenGL deferred renderer");
+  // The environment-projection pass (portal_render_data.h): once, before any GL work.
+  PortalEnvironments environments;
+  std::vector<float> environment_weights;
+  if (portals) {
+    emission_order_ = std::max(emission_order_, options.environment_order);
+    environments = load_portal_environments(scene);
+    environment_weights = environment_lobe_weight_texels(environments, options.environment_order);
+  }
   std::string error;
   context_ = gpu::GlContext::create(error);
   if (!context_) throw std::runtime_error("no OpenGL 4.5 context: " + error);
@@ -158,6 +171,17 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, emission_profile_buffer_);
     gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(profiles.size() * sizeof(float)), profiles.data(),
                   GL_STATIC_DRAW);
+  }
+  if (portals) {
+    const std::vector<PackedRenderPortal> packed_portals = pack_render_portals(scene, environments);
+    gl.GenBuffers(1, &portal_buffer_);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, portal_buffer_);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_portals.size() * sizeof(PackedRenderPortal)),
+                  packed_portals.data(), GL_STATIC_DRAW);
+    gl.GenBuffers(1, &environment_weight_buffer_);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, environment_weight_buffer_);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(environment_weights.size() * sizeof(float)),
+                  environment_weights.data(), GL_STATIC_DRAW);
   }
   const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
   gl.GenBuffers(1, &brdf_sh_buffer_);
@@ -261,6 +285,8 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
   if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
   for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
+  if (portal_buffer_) gl.DeleteBuffers(1, &portal_buffer_);
+  if (environment_weight_buffer_) gl.DeleteBuffers(1, &environment_weight_buffer_);
   if (empty_vertex_array_) gl.DeleteVertexArrays(1, &empty_vertex_array_);
   if (queries_[0]) gl.DeleteQueries(3, queries_);
 }
@@ -280,7 +306,8 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
        {GL_FRAGMENT_SHADER,
         lighting_shader_source(method, order,
                                brdf_sh_defines_ +
-                                   gpu::driver_defines(context_->description(), static_cast<int>(scene_.lights.size())),
+                                   gpu::driver_defines(context_->description(),
+                                                       static_cast<int>(scene_.lights.size() + scene_.portals.size())),
                                plan_, emission_order_)}},
       error);
   if (!program)
@@ -288,13 +315,20 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
                              (order ? ", order " + std::to_string(order) : std::string()) + "): " + error);
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lighting_programs_.emplace(key, program);
-  if (plan_.features.has(SceneFeature::emitters) && !triple_product_buffers_.count(order)) {
+  if ((plan_.features.has(SceneFeature::emitters) || plan_.features.has(SceneFeature::portals)) &&
+      !triple_product_buffers_.count(order)) {
     // The triple products G(k, i, j), k < order^2 (BRDF), i < (order + M - 1)^2 (polygon),
-    // j < M^2 (emission): lighting.frag's std430 TripleProduct (int, int, int, float).
+    // j < M^2 (emission or environment): lighting.frag's std430 TripleProduct (int, int, int, float).
     const std::vector<SphericalHarmonicTripleProduct> table =
         spherical_harmonic_triple_products(order, order + emission_order_ - 1, emission_order_);
     std::vector<std::int32_t> words;
+    int kept = 0;
     for (const SphericalHarmonicTripleProduct& entry : table) {
+      // Only results with m >= 0: the BRDF table's coefficients of m < 0 are 0 (the view is in the
+      // xz-plane; brdf_sh_table.glsl skips them), so those sums would never be read.
+      const int band = static_cast<int>(std::sqrt(static_cast<double>(entry.result)) + 1e-9);
+      if (entry.result < band * (band + 1)) continue;
+      ++kept;
       const float value = static_cast<float>(entry.value);
       std::int32_t value_bits;
       std::memcpy(&value_bits, &value, sizeof value_bits);
@@ -308,7 +342,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
     gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words.size() * sizeof(std::int32_t)), words.data(),
                   GL_STATIC_DRAW);
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    triple_product_buffers_[order] = {buffer, static_cast<int>(table.size())};
+    triple_product_buffers_[order] = {buffer, kept};
   }
   return program;
 }
@@ -491,6 +525,11 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
     gl.Uniform1i(gl.GetUniformLocation(program, "triple_product_count"), found->second.second);
   }
+  if (portal_buffer_) {  // shaders/portal_lighting.glsl
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, portal_buffer_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, environment_weight_buffer_);
+    gl.Uniform1i(gl.GetUniformLocation(program, "portal_count"), static_cast<GLint>(scene_.portals.size()));
+  }
   gl.BindVertexArray(empty_vertex_array_);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindVertexArray(0);
@@ -530,6 +569,10 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
                             " method (band-limited emitters are drawn by sh and sh-legendre)");
+  if (plan_.features.has(SceneFeature::portals) && !shading_method_uses_order(method))
+    throw NotImplementedYet(std::string("the scene calls for portals: not implemented yet in the OpenGL deferred "
+                                        "renderer's ") + shading_method_name(method) +
+                            " method (portals are drawn by sh and sh-legendre)");
   const bool medium = plan_.features.has(SceneFeature::medium);
   if (medium && !shading_method_uses_order(method))
     throw NotImplementedYet(std::string("the scene calls for medium: not implemented yet in the OpenGL deferred "

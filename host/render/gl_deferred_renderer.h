@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "environment_projection.h"  // kDefaultEnvironmentOrder
 #include "gl_context.h"
 #include "medium_region.h"
 #include "render_plan.h"
@@ -62,6 +63,9 @@ int medium_march_steps_for_driver(int requested, int light_count, int max_vertic
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
   std::string ltc_table_path;      // assets/ltc/ggx_ltc_64x64.csv (empty: the built-in path)
+  // A scene with portals: the order M of the environments' SH projection (1..16); the polygon is
+  // projected to order + M - 1 (shaders/portal_lighting.glsl).
+  int environment_order = kDefaultEnvironmentOrder;
 };
 
 // One pixel of the GPU G-buffer as read back (for tests and debugging).
@@ -110,7 +114,8 @@ class GlDeferredRenderer {
   // ignored by the others. A newly compiled variant first draws one untimed frame (a driver may
   // finish compiling at the first draw). A scene with band-limited emitters is drawn by sh and
   // sh-legendre only (the polygon projected to order + M - 1, M the profiles' order); the other
-  // methods throw NotImplementedYet for it.
+  // methods throw NotImplementedYet for it; so is a scene with portals (the environment projected
+  // to the options' environment_order M once, when the renderer is made).
   GlRenderResult render(ShadingMethod method, int order, int frames = 1);
 
   // mc: estimator iterations per pixel, per light, per frame (>= 1, else InvalidInput; default
@@ -177,6 +182,9 @@ class GlDeferredRenderer {
   int emission_order_ = 1;
   unsigned emission_profile_buffer_ = 0;
   std::map<int, std::pair<unsigned, int>> triple_product_buffers_;
+  // Portals (plan_ has portals; portal_render_data.h): the portals and the environments' lobe
+  // weights; emission_order_ is then at least the environment order.
+  unsigned portal_buffer_ = 0, environment_weight_buffer_ = 0;
   int current_order_ = 0;        // the order of the render in progress
   std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
   int brdf_sh_order_ = 0;

@@ -12,7 +12,8 @@ namespace shclip::host {
 
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
                                     const RenderPlan& plan, int emission_order) {
-  const bool emitters = plan.features.has(SceneFeature::emitters);
+  // Emitters and portals: the integrand is a product with an order-M vector (lighting.frag).
+  const bool emitters = plan.features.has(SceneFeature::emitters) || plan.features.has(SceneFeature::portals);
   std::string defines;
   switch (method) {
     case ShadingMethod::sh:

@@ -14,7 +14,8 @@ namespace shclip::host {
 // brdf_sh_defines: brdf_sh_table.glsl's grid macros (used by sh and sh-legendre). order is used
 // by the methods that take one (shading_method_uses_order). With the emitters feature, the sh
 // methods get SHCLIP_BRDF_ORDER order, SHCLIP_EMISSION_ORDER emission_order and SHCLIP_MAX_ORDER
-// order + emission_order - 1 (lighting.frag).
+// order + emission_order - 1 (lighting.frag); with portals the same, emission_order then being at
+// least the environment's order (shaders/portal_lighting.glsl).
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
                                     const RenderPlan& plan, int emission_order = 1);
 

@@ -87,13 +87,13 @@ TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) 
 }
 
 TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
-  // Today the code of the portals and shadows is an #error naming each (lighting.frag), as is that
-  // of emitters for methods other than sh: the variant that asks for it stops there.
+  // Today the code of the shadows is an #error naming it (lighting.frag), as is that of emitters
+  // and portals for methods other than sh: the variant that asks for it stops there.
   for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::shadows}) {
     SCOPED_TRACE(scene_feature_name(feature));
     const RenderPlan plan = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, feature});
-    // Emitters are drawn by the sh methods only: another method reaches the #error.
-    const ShadingMethod method = feature == SceneFeature::emitters ? ShadingMethod::ltc : ShadingMethod::sh;
+    // Emitters and portals are drawn by the sh methods only: another method reaches the #error.
+    const ShadingMethod method = feature == SceneFeature::shadows ? ShadingMethod::sh : ShadingMethod::ltc;
     const Preprocessed preprocessed = preprocess(lighting_shader_source(method, 3, kBrdfShDefines, plan));
     EXPECT_NE(preprocessed.exit_code, 0);
     EXPECT_TRUE(contains(preprocessed.output, std::string(scene_feature_define(feature)) + ": ")) << preprocessed.output;
@@ -108,6 +108,18 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     const Preprocessed preprocessed = preprocess(source);
     ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
     EXPECT_TRUE(contains(preprocessed.output, "emission_weighted_basis_integrals(light, point"));
+  }
+  // Portals with the sh methods: the environment rotated into the shading frame and multiplied
+  // with the BRDF by the triple-product table, the portal projected to order 3 + 5 - 1.
+  const RenderPlan portals = make_render_plan(SceneFeatureSet{SceneFeature::portals, SceneFeature::diffuse});
+  for (ShadingMethod method : {ShadingMethod::sh, ShadingMethod::sh_legendre}) {
+    const std::string source = lighting_shader_source(method, 3, kBrdfShDefines, portals, 5);
+    EXPECT_TRUE(contains(source, "#define SHCLIP_MAX_ORDER 7\n#define SHCLIP_BRDF_ORDER 3\n#define SHCLIP_EMISSION_ORDER 5\n"));
+    const Preprocessed preprocessed = preprocess(source);
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "radiance += portal_contribution(portal, point)"));
+    EXPECT_TRUE(contains(preprocessed.output, "environment_in_shading_frame("));
+    EXPECT_FALSE(contains(preprocessed.output, "light_contribution(light, point)"));  // no polygon lights
   }
   // The medium: each light's contribution attenuated from its centre (every method), and the
   // ray-march pass's shader, which preprocesses at the order asked for.

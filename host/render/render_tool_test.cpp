@@ -288,6 +288,34 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   EXPECT_NE(shadowed.err.find("draws the scene unshadowed"), std::string::npos) << shadowed.err;
 }
 
+// The portal scene (issue 7: the sky through a skylight): its features; the reference and sh
+// draw it; ltc, arvo, mc and the Vulkan backend reject it (the GL renderer's error against the
+// reference is gl_deferred_renderer_portal_test's).
+TEST_F(RenderTool, RendersThePortalSceneWithTheReferenceAndSh) {
+  const std::string window = std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_window.gltf";
+  const ToolRun features = run("--features '" + window + "'");
+  EXPECT_EQ(features.out, "portals\ndiffuse\n") << features.err;
+  for (const char* method : {"reference", "sh"}) {
+    const ToolRun drawn = run("'" + window + "' --size 16x9 --quiet --order 3 --frames 1 --method " + method +
+                              " --out '" + path("window.exr") + "'");
+    EXPECT_EQ(drawn.exit_code, 0) << method << ": " << drawn.err;
+    EXPECT_TRUE(fs::exists(path("window.exr"))) << method;
+    fs::remove(path("window.exr"));
+  }
+  for (const char* method : {"ltc", "arvo", "mc"}) {
+    const ToolRun rejected =
+        run("'" + window + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
+    EXPECT_EQ(rejected.exit_code, 1) << method;
+    EXPECT_NE(rejected.err.find("the scene calls for portals: not implemented yet"), std::string::npos)
+        << method << ": " << rejected.err;
+    EXPECT_FALSE(fs::exists(path("x.exr")));
+  }
+  const ToolRun vulkan = run("'" + window + "' --size 8x4 --backend vulkan --method sh --out '" + path("x.exr") + "'");
+  EXPECT_EQ(vulkan.exit_code, 1);
+  EXPECT_NE(vulkan.err.find("portals: not implemented yet in the Vulkan deferred renderer"), std::string::npos)
+      << vulkan.err;
+}
+
 // The fog scene (a medium, issue 7 step C): its features, an sh-legendre render and the reference
 // from the command line, close to each other (the GL renderer's error against the reference is
 // gl_deferred_renderer_medium_test's); ltc, arvo, mc and the Vulkan backend reject it.

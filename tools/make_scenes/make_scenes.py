@@ -20,6 +20,9 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
   fog_quad.gltf        diffuse_quad's quad light and floor filled with a homogeneous
                        Henyey-Greenstein fog (SHCLIP_medium: extinction 0.15 / m, albedo 0.8, g = 0.5),
                        the camera looking past the light (features: polygon-lights, medium, diffuse).
+  portal_window.gltf   diffuse_quad's floor lit only by the sky (assets/environments/sky.exr) through
+                       a 1.2 m x 1.2 m skylight portal 1.5 m up, facing down (SHCLIP_portal; features:
+                       portals, diffuse).
 
 Python 3 standard library only. Coordinates are rounded to 6 decimals before they are stored, so
 the files do not depend on the last bit of the platform's sin and cos.
@@ -35,6 +38,7 @@ import sys
 
 GENERATOR = "shclip tools/make_scenes/make_scenes.py"
 LIGHT_EXTENSION = "SHCLIP_polygon_light"
+PORTAL_EXTENSION = "SHCLIP_portal"
 SPHERE_SEGMENTS = 32  # around the axis
 SPHERE_RINGS = 16  # pole to pole
 
@@ -276,6 +280,14 @@ class GltfWriter:
         node["extensions"] = {LIGHT_EXTENSION: light}
         self.add_node(node)
 
+    def add_portal(self, name, vertices, environment, translation):
+        """A portal node onto an environment map (a file relative to the glTF's folder); vertices in
+        the node's frame, counter-clockwise seen from the front (the side that looks through it)."""
+        assert 3 <= len(vertices) <= 8
+        self.add_node({"name": name, "translation": rounded(translation),
+                       "extensions": {PORTAL_EXTENSION: {"vertices": [rounded(v) for v in vertices],
+                                                         "environment": environment}}})
+
     def add_camera(self, eye, target, yfov_degrees):
         self.gltf["cameras"].append({"name": "camera", "type": "perspective", "perspective": {
             "yfov": round(math.radians(yfov_degrees), 6), "znear": 0.05, "zfar": 100.0}})
@@ -416,12 +428,26 @@ def fog_quad():
     return writer.text()
 
 
+def portal_window():
+    writer = GltfWriter()
+    writer.gltf["extensionsUsed"] = [PORTAL_EXTENSION]
+    writer.add_geometry("plane", quad_mesh([-4.0, 0.0, 4.0], [8.0, 0.0, 0.0], [0.0, 0.0, -8.0]))
+    writer.add_mesh_node("diffuse_plane", "plane", writer.add_material("matte", (0.7, 0.7, 0.7), 0.0, 1.0))
+    # Facing down (counter-clockwise seen from below): the floor looks up through it.
+    window = [[-0.6, 0.0, -0.6], [0.6, 0.0, -0.6], [0.6, 0.0, 0.6], [-0.6, 0.0, 0.6]]
+    assert newell_normal(window)[1] < 0
+    writer.add_portal("skylight", window, "../environments/sky.exr", translation=[0.0, 1.5, 0.0])
+    writer.add_camera([0.0, 2.0, 4.0], [0.0, 0.0, 0.0], 45.0)
+    return writer.text()
+
+
 SCENES = {
     "room_spheres.gltf": room_spheres,
     "polygon_lights.gltf": polygon_lights,
     "glossy_plane.gltf": glossy_plane,
     "diffuse_quad.gltf": diffuse_quad,
     "fog_quad.gltf": fog_quad,
+    "portal_window.gltf": portal_window,
 }
 
 

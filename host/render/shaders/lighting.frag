@@ -36,7 +36,14 @@
 //                                  light's vertex mean (the transmittance at the polygon centre);
 //                                  the eye ray's attenuation and in-scattering are the ray-march
 //                                  pass's (shaders/ray_march.frag)
-//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_SHADOWS (and EMITTERS for the other methods, MEDIUM
+//   SHCLIP_FEATURE_PORTALS         portal-masked environment light, for the sh methods under
+//                                  OpenGL (shaders/portal_lighting.glsl), with SHCLIP_BRDF_ORDER N,
+//                                  SHCLIP_EMISSION_ORDER M (the order of the product's second
+//                                  factor: the environment's, and the emission profiles' in a scene
+//                                  with both) and SHCLIP_MAX_ORDER = N + M - 1: the environment's SH
+//                                  vector rotated into the shading frame, multiplied with the BRDF
+//                                  by the triple-product table and integrated over each portal
+//   SHCLIP_FEATURE_SHADOWS (and EMITTERS, PORTALS for the other methods or under Vulkan, MEDIUM
 //                                  under Vulkan): not implemented yet (issue 7): each stops the
 //                                  compile with an #error naming it (the renderers reject such
 //                                  scenes earlier)
@@ -78,8 +85,8 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #if defined(SHCLIP_FEATURE_EMITTERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
 #error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
 #endif
-#if defined(SHCLIP_FEATURE_PORTALS)
-#error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass (issue 7)"
+#if defined(SHCLIP_FEATURE_PORTALS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
 #endif
 #if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
 #error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
@@ -152,8 +159,10 @@ struct EmissionProfile {
 layout(std430, binding = 2) readonly buffer EmissionProfiles {
   EmissionProfile emission_profiles[];
 };
+#endif
+#if defined(SHCLIP_FEATURE_EMITTERS) || defined(SHCLIP_FEATURE_PORTALS)
 // The non-zero G(k, i, j) = integral of y_k y_i y_j, k < SHCLIP_BRDF_ORDER^2 (result),
-// i < SHCLIP_MAX_ORDER^2 (polygon), j < SHCLIP_EMISSION_ORDER^2 (emission).
+// i < SHCLIP_MAX_ORDER^2 (polygon), j < SHCLIP_EMISSION_ORDER^2 (emission or environment).
 struct TripleProduct {
   int result_index;
   int polygon_index;
@@ -301,6 +310,10 @@ vec3 light_contribution(int light, SurfacePoint point) {
 }
 #endif  // SHCLIP_RENDER_METHOD_MC
 
+#if defined(SHCLIP_FEATURE_PORTALS)
+#include "portal_lighting.glsl"
+#endif
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 position_and_kind = texelFetch(gbuffer_position_and_kind, pixel, 0);
@@ -326,6 +339,9 @@ void main() {
 #else
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
 #endif
+#endif
+#if defined(SHCLIP_FEATURE_PORTALS)
+    for (int portal = 0; portal < portal_count; ++portal) radiance += portal_contribution(portal, point);
 #endif
 #if defined(SHCLIP_RENDER_METHOD_MC)
     // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background

@@ -37,8 +37,29 @@ def strip_medium(document):
     return stripped
 
 
+def strip_portals(document):
+    """The glTF document without its portals (the SHCLIP_portal node extensions): the nodes stay,
+    so the scene keeps its meshes and camera and is lit by nothing else the portals light."""
+    stripped = dict(document)
+    nodes = []
+    for node in document.get("nodes", []):
+        node = dict(node)
+        extensions = dict(node.get("extensions", {}))
+        extensions.pop("SHCLIP_portal", None)
+        if extensions:
+            node["extensions"] = extensions
+        else:
+            node.pop("extensions", None)
+        nodes.append(node)
+    stripped["nodes"] = nodes
+    for key in ("extensionsUsed", "extensionsRequired"):
+        if key in stripped:
+            stripped[key] = [name for name in stripped[key] if name != "SHCLIP_portal"]
+    return stripped
+
+
 # The effects measured here: feature name -> how to remove it from a scene.
-EFFECTS = {"medium": strip_medium}
+EFFECTS = {"medium": strip_medium, "portals": strip_portals}
 
 
 def scene_features(renderer, scene):

@@ -1,0 +1,102 @@
+// shclip-render lighting pass: portal-masked environment light for the sh methods (OpenGL),
+// included by lighting.frag under SHCLIP_FEATURE_PORTALS (Belcour et al. 2018, Sec. 5.1, Eq. 13).
+// Needs lighting.frag's SurfacePoint and TripleProduct table and the defines SHCLIP_BRDF_ORDER N,
+// SHCLIP_EMISSION_ORDER M (here: the environment's SH order) and SHCLIP_MAX_ORDER = N + M - 1.
+//
+// Per pixel and portal:
+//   1. the environment's order-M SH vector in the shading frame (normal = z, view in xz), from its
+//      zonal lobe weights beta (host/environment/environment_projection.h, computed once at load):
+//      the map L is in world coordinates, and L(F s) for a shading-frame direction s (F: the frame's
+//      axes as columns) has band-l coefficients sum_d beta_(l, d) y_l(F^T w_d), w_d the library's
+//      lobe directions (ZHF, Nowrouzezahrai et al. 2012): 2M - 1 SH evaluations and
+//      sum_l (2l+1)^2 = M (4 M^2 - 1) / 3 multiply-adds per channel;
+//   2. the portal seen from the point, clipped to the horizon and projected to order N + M - 1
+//      (basis integrals p), as a light's polygon;
+//   3. per channel, q_k = sum G(k, i, j) p_i e_j (k < N^2): the integrals over the portal of y_k
+//      times the environment, exact for the order-M environment (the product y_k e is band-limited
+//      to N + M - 1); this is the environment's SH product matrix (Eq. 14 and the remark after it,
+//      the triple-product tensor contracted with e) applied to p, formed in the shading frame;
+//   4. q in place of p in the BRDF table's sum, once per channel.
+// Written for llvmpipe like lighting.frag: loops to uniform or constant bounds, straight-line
+// bodies.
+#ifndef SHCLIP_RENDER_PORTAL_LIGHTING
+#define SHCLIP_RENDER_PORTAL_LIGHTING
+
+#define SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT (SHCLIP_EMISSION_ORDER * SHCLIP_EMISSION_ORDER)
+
+// One portal, std430 (144 bytes; GlDeferredRenderer packs the same layout): world-space vertices
+// counter-clockwise seen from the front, and which environment it shows.
+struct RenderPortal {
+  vec4 vertices[8];
+  int vertex_count;
+  int environment;
+  int padding0;
+  int padding1;
+};
+layout(std430, binding = 4) readonly buffer RenderPortals {
+  RenderPortal render_portals[];
+};
+// Per environment, SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT lobe weights beta_(l, d) (rgb) at
+// l^2 + d (environment_lobe_weights).
+layout(std430, binding = 5) readonly buffer EnvironmentLobeWeights {
+  vec4 environment_lobe_weights[];
+};
+uniform int portal_count;
+
+// The environment's SH vector in the point's shading frame, per channel (step 1 above).
+void environment_in_shading_frame(int environment, ShclipShadingFrame frame,
+                                  out vec3 coefficients[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT]) {
+  for (int k = 0; k < SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT; ++k) coefficients[k] = vec3(0.0);
+  int base = environment * SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT;
+  float basis[SHCLIP_MAX_COEFFICIENT_COUNT];
+  for (int d = 0; d < 2 * SHCLIP_EMISSION_ORDER - 1; ++d) {
+    shclip_evaluate_spherical_harmonics(SHCLIP_EMISSION_ORDER, shclip_to_shading_frame(frame, shclip_zonal_lobe_direction(d)),
+                                        basis);
+    // Band l uses the directions d < 2l + 1.
+    for (int l = (d + 1) / 2; l < SHCLIP_EMISSION_ORDER; ++l) {
+      vec3 weight = environment_lobe_weights[base + l * l + d].rgb;
+      for (int m = -l; m <= l; ++m) coefficients[l * (l + 1) + m] += weight * basis[l * (l + 1) + m];
+    }
+  }
+}
+
+// The outgoing radiance towards the viewer from the environment through one portal (unshadowed).
+vec3 portal_contribution(int portal, SurfacePoint point) {
+  vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  for (int k = 0; k < count; ++k)
+    directions[k] = shclip_to_shading_frame(point.frame, render_portals[portal].vertices[k].xyz - point.position);
+  ShclipPolygon polygon = shclip_make_polygon(directions, count);
+  // One-sided: 1 in front of the portal, 0 behind it (shclip_apply_light_sidedness's rule).
+  float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), false);
+  float above_horizon = point.frame.cos_theta_view > 0.0 ? 1.0 : 0.0;
+  ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
+  float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
+  shclip_project_polygon_onto_spherical_harmonics(visible, SHCLIP_MAX_ORDER, basis_integrals);
+  vec3 environment[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT];
+  environment_in_shading_frame(render_portals[portal].environment, point.frame, environment);
+  vec3 weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
+  for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) weighted[k] = vec3(0.0);
+  for (int t = 0; t < triple_product_count; ++t) {
+    TripleProduct entry = triple_products[t];
+    weighted[entry.result_index] += (entry.value * basis_integrals[entry.polygon_index]) * environment[entry.emission_index];
+  }
+  float red[SHCLIP_MAX_COEFFICIENT_COUNT];
+  float green[SHCLIP_MAX_COEFFICIENT_COUNT];
+  float blue[SHCLIP_MAX_COEFFICIENT_COUNT];
+  for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) {
+    red[k] = weighted[k].r;
+    green[k] = weighted[k].g;
+    blue[k] = weighted[k].b;
+  }
+  // (integral of A, of B, of C) per channel, as a light's (lighting.frag).
+  vec3 red_parts = shclip_brdf_sh_integrate_parts(red, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
+  vec3 green_parts = shclip_brdf_sh_integrate_parts(green, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
+  vec3 blue_parts = shclip_brdf_sh_integrate_parts(blue, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
+  vec3 brdf_integral = vec3(point.specular_f0.r * red_parts.x + red_parts.y + point.diffuse_albedo.r * red_parts.z,
+                            point.specular_f0.g * green_parts.x + green_parts.y + point.diffuse_albedo.g * green_parts.z,
+                            point.specular_f0.b * blue_parts.x + blue_parts.y + point.diffuse_albedo.b * blue_parts.z);
+  return above_horizon * facing * brdf_integral;
+}
+
+#endif  // SHCLIP_RENDER_PORTAL_LIGHTING
