@@ -277,6 +277,17 @@ print(f"frame_ms_median={ms} frame_ms_min={ms} frame_ms_max={ms} compile_s=0.1 d
 
 
 class Effects(unittest.TestCase):
+    def test_strip_portals_removes_the_portal_extensions_and_keeps_the_nodes(self):
+        document = {"extensionsUsed": ["SHCLIP_portal"], "nodes": [
+            {"name": "floor", "mesh": 0},
+            {"name": "skylight", "extensions": {"SHCLIP_portal": {"vertices": [], "environment": "sky.exr"}}},
+            {"name": "both", "extensions": {"SHCLIP_portal": {}, "OTHER": {"x": 1}}}]}
+        stripped = measure_effects.strip_portals(document)
+        self.assertEqual(stripped["extensionsUsed"], [])
+        self.assertEqual(stripped["nodes"], [{"name": "floor", "mesh": 0}, {"name": "skylight"},
+                                             {"name": "both", "extensions": {"OTHER": {"x": 1}}}])
+        self.assertIn("SHCLIP_portal", document["nodes"][1]["extensions"])  # the input is left as it was
+
     def test_effect_scenes_leave_the_sweep_and_are_timed_with_and_without(self):
         with tempfile.TemporaryDirectory() as work:
             binary = os.path.join(work, "shclip-render")
