@@ -30,6 +30,12 @@ inline ground_truth::QuadratureOptions portal_quadrature_options() {
   return {kPortalRelativeTolerance, kPortalMaximumDepth};
 }
 
+// The finer quadrature the portals of a render are checked against (check_against_finer_quadrature):
+// 10 times tighter, two levels deeper (on portal_window at 64 x 36: 61 s instead of 2 s).
+inline ground_truth::QuadratureOptions finer_portal_quadrature_options() {
+  return {kPortalRelativeTolerance / 10, kPortalMaximumDepth + 2};
+}
+
 struct PortalLighting {
   PortalEnvironments environments;
   int environment_order = 0;                    // 0: the maps themselves; else their projections'

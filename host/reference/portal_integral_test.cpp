@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -117,6 +118,27 @@ TEST(PortalIntegral, AShEnvironmentMatchesTheShProductRoute) {
       EXPECT_NEAR(integral.radiance[c], expected, 1e-8 * expected);
     }
   }
+}
+
+// portal_window (the sky through a skylight) rendered by the reference: its portal pixels against
+// the finer quadrature (finer_portal_quadrature_options), the map's bilinear radiance only
+// continuous, so the accuracy is what the looser portal tolerance reaches.
+TEST(PortalIntegral, ThePortalSceneAgreesWithTheFinerQuadrature) {
+  const Scene scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_window.gltf").scene;
+  const GBuffer gbuffer = render_gbuffer(scene, 32, 18);
+  const ReferenceRender render = render_reference(scene, gbuffer);
+  const FinerQuadratureCheck check = check_against_finer_quadrature(scene, gbuffer, render, 6);
+  std::printf("%d surface pixels, max relative error estimate %.3g; against the finer quadrature on %d: max "
+              "relative difference %.3g, %d outside the estimates\n",
+              render.surface_pixels, render.max_relative_error_estimate, check.pixels_checked,
+              check.max_relative_difference, check.pixels_outside_estimates);
+  EXPECT_GT(render.surface_pixels, 300);
+  EXPECT_EQ(check.pixels_checked, 6);
+  // Measured: estimates up to 1.51e-5 of a pixel, differences up to 5.2e-6, none outside the
+  // estimates.
+  EXPECT_LT(render.max_relative_error_estimate, 3e-5);
+  EXPECT_LT(check.max_relative_difference, 2e-5);
+  EXPECT_EQ(check.pixels_outside_estimates, 0);
 }
 
 }  // namespace

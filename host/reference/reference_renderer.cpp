@@ -202,7 +202,7 @@ FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GB
     const std::size_t pixel = chosen[static_cast<std::size_t>(i)];
     fine[static_cast<std::size_t>(i)] = shade_surface_pixel(
         scene, gbuffer, pixel, materials[static_cast<std::size_t>(gbuffer.material_index[pixel])], brdf, finer, portals,
-        finer);
+        finer_portal_quadrature_options());
   };
   for_each_row_in_parallel(static_cast<int>(chosen.size()), thread_count, shade, {});
 

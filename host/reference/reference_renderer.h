@@ -97,7 +97,8 @@ struct FinerQuadratureCheck {
 
 // Recomputes pixel_count surface pixels of the render (evenly spaced in raster order among the
 // surface pixels, and the one with the largest relative error estimate) with the finer options,
-// on thread_count threads. gbuffer and options.quadrature must be those the render was made with.
+// on thread_count threads (portals with finer_portal_quadrature_options(), portal_integral.h).
+// gbuffer and options.quadrature must be those the render was made with.
 // Throws InvalidInput for a scene with a medium (the check covers the surface integrals alone).
 FinerQuadratureCheck check_against_finer_quadrature(const Scene& scene, const GBuffer& gbuffer,
                                                     const ReferenceRender& render, int pixel_count,
