@@ -2,7 +2,9 @@
 #include "parallel_rows.h"
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -28,12 +30,27 @@ TEST(ParallelRows, ShadesEveryRowOnceAndReportsARisingCount) {
 }
 
 TEST(ParallelRows, RethrowsTheFirstFailureAndStopsHandingOutRows) {
+  // One thread: rows 0..3, then the failure stops it.
   std::atomic<int> shaded{0};
+  EXPECT_THROW(for_each_row_in_parallel(
+                   1000, 1,
+                   [&](int row) {
+                     ++shaded;
+                     if (row == 3) throw std::runtime_error("row 3");
+                   },
+                   {}),
+               std::runtime_error);
+  EXPECT_EQ(shaded.load(), 4);
+  // Two threads: the other one stops handing out rows soon after the failure. Every other row
+  // takes 1 ms, so shading them all would take ~1 s; a trivial row let a thread race through all
+  // 996 while the failing one was descheduled on a loaded machine (seen once in CI-like runs).
+  shaded = 0;
   EXPECT_THROW(for_each_row_in_parallel(
                    1000, 2,
                    [&](int row) {
                      ++shaded;
                      if (row == 3) throw std::runtime_error("row 3");
+                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
                    },
                    {}),
                std::runtime_error);
