@@ -1,8 +1,9 @@
 # shclip-demo: the interactive viewer (README.md): a GLFW window with an OpenGL 4.5 context (EGL),
-# a Dear ImGui panel (Debian's libimgui-dev: a static library with its GLFW and OpenGL 3 backends),
-# the OpenGL deferred renderer of host/render drawing offscreen, the CPU reference in the
-# background. Skipped (STATUS message) without host/render, GLFW or ImGui.
-if(NOT TARGET shclip_host_render)
+# or with --backend vulkan a Vulkan surface and swapchain, a Dear ImGui panel (Debian's
+# libimgui-dev: a static library with its GLFW, OpenGL 3 and Vulkan backends), the OpenGL or Vulkan
+# deferred renderer of host/render drawing offscreen, the CPU reference in the background. Skipped
+# (STATUS message) without host/render, GLFW or ImGui.
+if(NOT TARGET shclip_host_render OR NOT TARGET shclip_host_render_vulkan)
   message(STATUS "host/demo skipped: needs host/render")
   return()
 endif()
@@ -12,7 +13,8 @@ if(PkgConfig_FOUND)
   pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 endif()
 find_package(OpenGL QUIET COMPONENTS OpenGL)
-if(NOT glfw3_FOUND OR NOT IMGUI_FOUND OR NOT TARGET OpenGL::OpenGL)
+find_package(Vulkan QUIET)
+if(NOT glfw3_FOUND OR NOT IMGUI_FOUND OR NOT TARGET OpenGL::OpenGL OR NOT TARGET Vulkan::Vulkan)
   message(STATUS "host/demo skipped: needs GLFW 3.3 (libglfw3-dev), Dear ImGui (libimgui-dev) and libOpenGL")
   return()
 endif()
@@ -22,13 +24,18 @@ shclip_add_host_library(shclip_host_demo_core orbit_camera_controller.cpp backgr
                         material_edit.cpp)
 target_link_libraries(shclip_host_demo_core PUBLIC shclip_host_render)
 # ... and the window, the panel and the loop.
-shclip_add_host_library(shclip_host_demo demo_window.cpp image_texture.cpp demo_panel.cpp demo_app.cpp)
-target_link_libraries(shclip_host_demo PUBLIC shclip_host_demo_core PRIVATE glfw PkgConfig::IMGUI OpenGL::OpenGL)
+shclip_add_host_library(shclip_host_demo glfw_window_support.cpp demo_window.cpp vulkan_demo_window.cpp image_texture.cpp
+                        demo_renderer.cpp demo_panel.cpp demo_app.cpp)
+target_link_libraries(shclip_host_demo PUBLIC shclip_host_demo_core PRIVATE shclip_host_render_vulkan glfw PkgConfig::IMGUI
+                      OpenGL::OpenGL Vulkan::Vulkan)
+# Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
+set_source_files_properties(vulkan_demo_window.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 
 add_executable(shclip-demo demo_main.cpp)
 target_compile_options(shclip-demo PRIVATE -Wall -Wextra -Wpedantic)
-# libimgui.a's backends call dlopen (its OpenGL loader) and GLFW.
-target_link_libraries(shclip-demo PRIVATE shclip_host_demo glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+# libimgui.a's backends call dlopen (its OpenGL loader), GLFW and Vulkan (its Vulkan backend links
+# the loader's prototypes).
+target_link_libraries(shclip-demo PRIVATE shclip_host_demo glfw PkgConfig::IMGUI Vulkan::Vulkan ${CMAKE_DL_LIBS})
 
 shclip_add_host_unit_tests(shclip_host_demo_core orbit_camera_controller_test background_reference_test demo_options_test
                            material_edit_test)
@@ -59,6 +66,14 @@ if(SHCLIP_BUILD_TESTS)
              COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
                      ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf)
     set_tests_properties(demo_real_input PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
+    # The same keys and click in the Vulkan window (--backend vulkan: a Vulkan surface on Xvfb,
+    # lavapipe). 256 x 144, not the script's 256 x 128: the Vulkan renderer's arvo does not finish
+    # a frame at a height of 128 on lavapipe (shclip-render --backend vulkan --method arvo --size
+    # 256x128 and 320x128 ran past 40 s; 256x144 and 160x90 take 1 s; host/demo/README.md).
+    add_test(NAME demo_real_input_vulkan
+             COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
+                     ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf --backend vulkan --size 256x144)
+    set_tests_properties(demo_real_input_vulkan PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
   else()
     message(STATUS "xvfb-run or xdotool not found: the demo's real-input test is not built (install xvfb and xdotool)")
   endif()

@@ -11,9 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include "demo_window.h"
 #include "image_comparison.h"
 #include "image_files.h"
 #include "tone_mapping.h"
+#include "vulkan_demo_window.h"
 
 namespace shclip::host {
 namespace {
@@ -47,9 +49,12 @@ DemoApp::DemoApp(const DemoOptions& options, Scene scene)
   settings_.method = options.method;
   settings_.order = options.order;
   settings_.exposure_stops = options.exposure_stops;
-  window_ = std::make_unique<DemoWindow>("shclip-demo: " + options.scene, options.width, options.height);
-  texture_ = std::make_unique<ImageTexture>();
-  renderer_ = std::make_unique<GlDeferredRenderer>(scene_, options.width, options.height);
+  const std::string title = "shclip-demo: " + options.scene;
+  if (options.backend == DemoBackend::vulkan)
+    window_ = std::make_unique<VulkanDemoWindow>(title, options.width, options.height);
+  else
+    window_ = std::make_unique<DemoWindow>(title, options.width, options.height);
+  renderer_ = make_demo_renderer(options.backend, scene_, options.width, options.height);
   controller_.emplace(scene_.camera, scene_);
   if (options.orbit_yaw_degrees != 0.0 || options.orbit_pitch_degrees != 0.0)
     controller_->orbit(options.orbit_yaw_degrees, options.orbit_pitch_degrees);
@@ -62,9 +67,7 @@ DemoApp::DemoApp(const DemoOptions& options, Scene scene)
 
 DemoApp::~DemoApp() {
   reference_.cancel();
-  renderer_.reset();  // its own context; then the window's for the texture
-  window_->make_current();
-  texture_.reset();
+  renderer_.reset();  // before the window (the GL window's texture goes with its context)
 }
 
 ReferenceBrdf DemoApp::reference_brdf() const {
@@ -172,7 +175,7 @@ void DemoApp::render_scene() {
   if (settings_.method == ShadingMethod::mc) {
     // One more independent frame (its own random numbers) of the running mean.
     renderer_->set_monte_carlo_first_frame(monte_carlo_frames_);
-    result = renderer_->render(ShadingMethod::mc, settings_.order, 1);
+    result = renderer_->render(ShadingMethod::mc, settings_.order);
     if (monte_carlo_sum_.empty()) monte_carlo_sum_.assign(result.radiance.values.size(), 0.0);
     ++monte_carlo_frames_;
     for (std::size_t i = 0; i < monte_carlo_sum_.size(); ++i) {
@@ -180,7 +183,7 @@ void DemoApp::render_scene() {
       result.radiance.values[i] = static_cast<float>(monte_carlo_sum_[i] / monte_carlo_frames_);
     }
   } else {
-    result = renderer_->render(settings_.method, settings_.order, 1);
+    result = renderer_->render(settings_.method, settings_.order);
   }
   image_ = std::move(result.radiance);
   last_times_ = result.frames.back();
@@ -243,10 +246,10 @@ void DemoApp::print_summary(int frames) const {
   const std::string order =
       shading_method_uses_order(settings_.method) ? ", order " + std::to_string(settings_.order) : std::string();
   std::printf("shclip-demo: %s %d x %d, method %s%s, %d frame(s): GPU frame %.2f ms (lighting pass %.2f ms; median "
-              "%.2f ms, GL timer queries)\n",
+              "%.2f ms, %s)\n",
               options_.scene.c_str(), options_.width, options_.height, shading_method_name(settings_.method),
               order.c_str(), frames, readout_.frame_milliseconds, readout_.lighting_milliseconds,
-              readout_.median_frame_milliseconds);
+              readout_.median_frame_milliseconds, renderer_->timer_source());
   std::printf("reference: %s\n", readout_.reference_status.c_str());
   const glm::dvec3 position = scene_.camera.position();
   std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f yaw=%.4f pitch=%.4f zoom=%.4f exposure=%.2f",
@@ -280,11 +283,8 @@ int DemoApp::run() {
     handle_input();
     render_scene();
     update_readout();
-    window_->make_current();
-    texture_->upload(tone_map_image(image_, ToneMapping{settings_.exposure_stops, ToneCurve::aces_fitted}), image_.width,
-                     image_.height);
-    ImGui::GetBackgroundDrawList()->AddImage(texture_->imgui_texture_id(), ImVec2(0.0f, 0.0f),
-                                             ImGui::GetIO().DisplaySize);
+    window_->show_image(tone_map_image(image_, ToneMapping{settings_.exposure_stops, ToneCurve::aces_fitted}),
+                        image_.width, image_.height);
     DemoPanelActions actions;
     if (show_panel_) actions = draw_demo_panel(settings_, scene_, readout_);
     window_->render_imgui();

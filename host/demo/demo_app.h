@@ -1,6 +1,6 @@
-// The demo's application loop: the window (demo_window.h), the OpenGL deferred renderer
-// (host/render) drawing offscreen in its own headless context, the image shown as a texture
-// behind the panel (image_texture.h, demo_panel.h), the orbit camera (orbit_camera_controller.h)
+// The demo's application loop: the window (demo_window.h, or vulkan_demo_window.h with
+// --backend vulkan), the deferred renderer of host/render (OpenGL in its own headless context, or
+// Vulkan; demo_renderer.h) drawing offscreen, the image shown behind the panel (demo_panel.h), the orbit camera (orbit_camera_controller.h)
 // driven by the mouse and the keys, and the CPU reference in the background
 // (background_reference.h). See host/demo/README.md for why the renderer stays offscreen.
 //
@@ -18,10 +18,9 @@
 #include "background_reference.h"
 #include "demo_options.h"
 #include "demo_panel.h"
-#include "demo_window.h"
-#include "gl_deferred_renderer.h"
-#include "image_texture.h"
+#include "demo_renderer.h"
 #include "orbit_camera_controller.h"
+#include "presenting_window.h"
 #include "rgb_image.h"
 #include "scene.h"
 
@@ -57,9 +56,8 @@ class DemoApp {
   Scene scene_;  // what the renderer draws (it keeps a reference): edited in place
   DemoSettings settings_;
   bool show_panel_ = true;
-  std::unique_ptr<DemoWindow> window_;
-  std::unique_ptr<ImageTexture> texture_;
-  std::unique_ptr<GlDeferredRenderer> renderer_;
+  std::unique_ptr<PresentingWindow> window_;  // demo_window.h (gl) or vulkan_demo_window.h
+  std::unique_ptr<DemoRenderer> renderer_;
   std::optional<OrbitCameraController> controller_;
   BackgroundReference reference_;
 

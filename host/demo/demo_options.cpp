@@ -12,8 +12,9 @@ namespace shclip::host {
 
 const char* const kDemoUsage =
     "usage: shclip-demo SCENE.gltf [--size WxH] [--method sh|sh-legendre|ltc|arvo|mc] [--order N]\n"
-    "                   [--exposure STOPS] [--frames K --screenshot FILE.png] [--orbit YAW,PITCH]\n"
-    "                   [--zoom F] [--drag X0,Y0,X1,Y1] [--wheel STEPS] [--no-panel] [--wait-for-reference [--orbit-after-reference YAW,PITCH]]\n"
+    "                   [--backend gl|vulkan] [--exposure STOPS] [--frames K --screenshot FILE.png]\n"
+    "                   [--orbit YAW,PITCH] [--zoom F] [--drag X0,Y0,X1,Y1] [--wheel STEPS] [--no-panel]\n"
+    "                   [--wait-for-reference [--orbit-after-reference YAW,PITCH]]\n"
     "                   [--reference-threads N]\n";
 
 const char* const kDemoHelp =
@@ -26,6 +27,9 @@ const char* const kDemoHelp =
     "changed since it was requested).\n"
     "\n"
     "  --size WxH             window and render size (default 640x360)\n"
+    "  --backend B            gl (default: the OpenGL 4.5 renderer, a window with an OpenGL context)\n"
+    "                         or vulkan (the Vulkan renderer, a window with a Vulkan surface and\n"
+    "                         swapchain; timestamps are Vulkan timestamp queries)\n"
     "  --method M             sh (default), sh-legendre, ltc, arvo or mc (see shclip-render --help)\n"
     "  --order N              SH order 1 to 16 (default 8; orders above 8 compile slowly on llvmpipe)\n"
     "  --exposure STOPS       tone-mapping exposure (default 0; ACES curve, sRGB)\n"
@@ -127,7 +131,7 @@ std::optional<DemoOptions> parse_demo_options(int argc, const char* const* argv,
     }
     if (flag != "--size" && flag != "--method" && flag != "--order" && flag != "--exposure" && flag != "--frames" &&
         flag != "--screenshot" && flag != "--orbit" && flag != "--zoom" && flag != "--reference-threads" &&
-        flag != "--orbit-after-reference" && flag != "--drag" && flag != "--wheel") {
+        flag != "--orbit-after-reference" && flag != "--drag" && flag != "--wheel" && flag != "--backend") {
       error = "unknown option '" + flag + "'";
       return std::nullopt;
     }
@@ -149,6 +153,10 @@ std::optional<DemoOptions> parse_demo_options(int argc, const char* const* argv,
         error = failure.what();
         return std::nullopt;
       }
+    } else if (flag == "--backend") {
+      if (value == "gl") options.backend = DemoBackend::gl;
+      else if (value == "vulkan") options.backend = DemoBackend::vulkan;
+      else return bad("gl or vulkan");
     } else if (flag == "--method") {
       const std::optional<ShadingMethod> method = parse_shading_method(value);
       if (!method) return bad("sh, sh-legendre, ltc, arvo or mc");

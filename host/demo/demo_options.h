@@ -15,8 +15,12 @@ extern const char* const kDemoHelp;
 // auto-sized ImGui window is hidden in its first frame) and hovered from frame 2.
 inline constexpr int kScriptedPressFrame = 2;
 
+// The renderer and the window's API: OpenGL 4.5 (demo_window.h) or Vulkan (vulkan_demo_window.h).
+enum class DemoBackend { gl, vulkan };
+
 struct DemoOptions {
   std::string scene;
+  DemoBackend backend = DemoBackend::gl;
   int width = 640, height = 360;
   ShadingMethod method = ShadingMethod::sh;
   int order = 8;

@@ -27,6 +27,7 @@ TEST(DemoOptions, DefaultsAndEveryOption) {
   EXPECT_EQ(defaults->width, 640);
   EXPECT_EQ(defaults->height, 360);
   EXPECT_EQ(defaults->method, ShadingMethod::sh);
+  EXPECT_EQ(defaults->backend, DemoBackend::gl);
   EXPECT_EQ(defaults->order, 8);
   EXPECT_EQ(defaults->frames, 0);
   EXPECT_TRUE(defaults->show_panel);
@@ -34,7 +35,7 @@ TEST(DemoOptions, DefaultsAndEveryOption) {
       parse({"--size", "320x180", "--method", "ltc", "--order", "3", "--exposure", "-1.5", "--frames", "4",
              "--screenshot", "out.png", "--orbit", "30,-10.5", "--zoom", "0.5", "--no-panel", "--wait-for-reference",
              "--reference-threads", "2", "--orbit-after-reference", "5,6", "--drag", "1,2.5,3,4", "--wheel", "-2",
-             "s.gltf"},
+             "--backend", "vulkan", "s.gltf"},
             error);
   ASSERT_TRUE(all) << error;
   EXPECT_EQ(all->width, 320);
@@ -58,6 +59,8 @@ TEST(DemoOptions, DefaultsAndEveryOption) {
   EXPECT_FLOAT_EQ(all->drag_to_x, 3.0f);
   EXPECT_FLOAT_EQ(all->drag_to_y, 4.0f);
   EXPECT_FLOAT_EQ(all->wheel_steps, -2.0f);
+  EXPECT_EQ(all->backend, DemoBackend::vulkan);
+  EXPECT_EQ(parse({"s.gltf", "--backend", "gl"}, error)->backend, DemoBackend::gl);
 }
 
 TEST(DemoOptions, RejectsBadUsageNamingTheProblem) {
@@ -68,6 +71,7 @@ TEST(DemoOptions, RejectsBadUsageNamingTheProblem) {
   EXPECT_NE(error_of({"a.gltf", "--order", "17"}).find("bad --order '17'"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--order", "0"}).find("bad --order"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--method", "phong"}).find("bad --method 'phong'"), std::string::npos);
+  EXPECT_EQ(error_of({"a.gltf", "--backend", "metal"}), "bad --backend 'metal' (gl or vulkan)");
   EXPECT_NE(error_of({"a.gltf", "--size", "320by180"}).find("320by180"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--frames", "0"}).find("bad --frames"), std::string::npos);
   EXPECT_NE(error_of({"a.gltf", "--orbit", "30"}).find("YAW,PITCH"), std::string::npos);

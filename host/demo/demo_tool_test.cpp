@@ -6,6 +6,7 @@
 // xvfb-run skip, saying so, only when it was not found at configure time (CI installs it).
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,6 +65,23 @@ class DemoTool : public ::testing::Test {
     return run("'" + kXvfbRun + "' -a -s '-screen 0 640x480x24' '" + kDemo + "' " + arguments);
   }
 
+  // 320x180 ltc with and without the panel (the demo's `options`): the panel (250 pixels wide at
+  // the top left) changes its area and leaves the right edge alone.
+  void expect_panel_drawn_over_the_image(const std::string& options) const {
+    const std::string common = "'" + kScene + "' --size 320x180 --method ltc --frames 2 " + options + " --screenshot ";
+    ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("panel.png") + "'").exit_code, 0);
+    ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("plain.png") + "' --no-panel").exit_code, 0);
+    const RgbImage panel = read_exr_image(path("panel.png")), plain = read_exr_image(path("plain.png"));
+    ASSERT_EQ(panel.width, 320);
+    int changed_inside = 0, changed_outside = 0;
+    for (int y = 0; y < panel.height; ++y)
+      for (int x = 0; x < panel.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          if (panel.at(x, y, c) != plain.at(x, y, c)) ++(x < 256 ? changed_inside : changed_outside);
+    EXPECT_GT(changed_inside, 256 * 180 / 2);
+    EXPECT_EQ(changed_outside, 0);
+  }
+
   std::filesystem::path folder_;
 };
 
@@ -120,6 +138,10 @@ TEST_F(DemoTool, BadUsageExitsWithTwoAndTheUsage) {
   const ProgramRun bad_option = run_demo_without_display("'" + kScene + "' --fullscreen");
   EXPECT_EQ(bad_option.exit_code, 2);
   EXPECT_NE(bad_option.output.find("unknown option '--fullscreen'"), std::string::npos) << bad_option.output;
+  const ProgramRun bad_backend = run_demo_without_display("'" + kScene + "' --backend metal");
+  EXPECT_EQ(bad_backend.exit_code, 2);
+  EXPECT_NE(bad_backend.output.find("bad --backend 'metal' (gl or vulkan)"), std::string::npos) << bad_backend.output;
+  EXPECT_NE(bad_backend.output.find("usage:"), std::string::npos);
 }
 
 TEST_F(DemoTool, MissingOrMalformedSceneExitsWithOne) {
@@ -159,19 +181,7 @@ TEST_F(DemoTool, ScreenshotWithoutThePanelIsTheRenderersImage) {
 
 TEST_F(DemoTool, PanelIsDrawnOverTheImage) {
   SHCLIP_REQUIRE_XVFB_RUN();
-  const std::string common = "'" + kScene + "' --size 320x180 --method ltc --frames 2 --screenshot ";
-  ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("panel.png") + "'").exit_code, 0);
-  ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("plain.png") + "' --no-panel").exit_code, 0);
-  const RgbImage panel = read_exr_image(path("panel.png")), plain = read_exr_image(path("plain.png"));
-  ASSERT_EQ(panel.width, 320);
-  // The panel (250 pixels wide at the top left) changes its area and leaves the right edge alone.
-  int changed_inside = 0, changed_outside = 0;
-  for (int y = 0; y < panel.height; ++y)
-    for (int x = 0; x < panel.width; ++x)
-      for (int c = 0; c < 3; ++c)
-        if (panel.at(x, y, c) != plain.at(x, y, c)) ++(x < 256 ? changed_inside : changed_outside);
-  EXPECT_GT(changed_inside, 256 * 180 / 2);
-  EXPECT_EQ(changed_outside, 0);
+  expect_panel_drawn_over_the_image("");
 }
 
 TEST_F(DemoTool, MethodAndOrbitChangeTheImage) {
@@ -250,6 +260,73 @@ TEST_F(DemoTool, MonteCarloMeanConvergesTowardsTheReference) {
   const double rmse_one = std::stod(value_of(one.output, "rmse")), rmse_many = std::stod(value_of(many.output, "rmse"));
   // An unbiased mean of 16 independent frames: RMSE about 1/4 of one frame's; at most half.
   EXPECT_LT(rmse_many, 0.5 * rmse_one) << one.output << many.output;
+}
+
+// --backend vulkan: the Vulkan renderer's frame copied into a swapchain image of a Vulkan surface
+// (vulkan_demo_window.h); the screenshot is that image read back after ImGui's pass, before
+// present.
+
+// Max over the values of |first - second| in 8-bit levels.
+int max_level_difference(const RgbImage& first, const RgbImage& second) {
+  double largest = 0;
+  for (std::size_t i = 0; i < first.values.size(); ++i)
+    largest = std::max(largest, static_cast<double>(std::abs(first.values[i] - second.values[i])));
+  return static_cast<int>(std::lround(largest * 255.0));
+}
+
+TEST_F(DemoTool, VulkanScreenshotIsTheVulkanRenderersImageAndMatchesTheGlWindow) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  const std::string common = "'" + kScene + "' --size 160x90 --method ltc --frames 2 --no-panel --screenshot ";
+  const ProgramRun vulkan = run_demo_on_xvfb(common + "'" + path("vulkan.png") + "' --backend vulkan");
+  ASSERT_EQ(vulkan.exit_code, 0) << vulkan.output;
+  EXPECT_NE(vulkan.output.find("method ltc, 2 frame(s): GPU frame"), std::string::npos) << vulkan.output;
+  EXPECT_NE(vulkan.output.find("Vulkan timestamp queries"), std::string::npos) << vulkan.output;
+  EXPECT_GT(std::stod(value_of(vulkan.output, "frame_ms")), 0.0) << vulkan.output;
+  const ProgramRun gl = run_demo_on_xvfb(common + "'" + path("gl.png") + "'");
+  ASSERT_EQ(gl.exit_code, 0) << gl.output;
+  const ProgramRun render = run("'" + kRender + "' '" + kScene + "' --method ltc --size 160x90 --frames 1 --backend vulkan " +
+                                "--out '" + path("render.png") + "'");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const RgbImage shown = read_exr_image(path("vulkan.png"));
+  ASSERT_EQ(shown.width, 160);
+  ASSERT_EQ(shown.height, 90);
+  EXPECT_GT(lit_fraction(shown), 0.5);
+  // The swapchain holds the bytes of the CPU tone map, copied raw (a UNORM surface format).
+  EXPECT_EQ(shown.values, read_exr_image(path("render.png")).values);
+  // The two renderers agree to ~1e-6 in linear values: after the 8-bit tone map at most one level
+  // apart (measured: 0 levels, the images were identical, on lavapipe and llvmpipe).
+  EXPECT_LE(max_level_difference(shown, read_exr_image(path("gl.png"))), 1);
+  EXPECT_EQ(value_of(vulkan.output, "camera"), value_of(gl.output, "camera"));
+}
+
+TEST_F(DemoTool, VulkanPanelIsDrawnOverTheImage) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  expect_panel_drawn_over_the_image("--backend vulkan");  // ImGui's Vulkan backend over the copied image
+}
+
+TEST_F(DemoTool, VulkanScriptedMouseDragOrbitsAndMethodChangesTheImage) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  // As ScriptedMouseDragOrbitsAndTheWheelZooms: ImGui's GLFW backend initialised for Vulkan feeds
+  // the same input handling.
+  const ProgramRun drag =
+      run_demo_on_xvfb("'" + kScene + "' --size 320x180 --method ltc --frames 6 --backend vulkan --drag 260,80,310,100");
+  ASSERT_EQ(drag.exit_code, 0) << drag.output;
+  EXPECT_EQ(value_of(drag.output, "yaw"), "-20.0000") << drag.output;
+  EXPECT_EQ(value_of(drag.output, "pitch"), "8.0000") << drag.output;
+  const std::string common = "'" + kScene + "' --size 160x90 --frames 1 --no-panel --backend vulkan --screenshot ";
+  ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("ltc.png") + "' --method ltc").exit_code, 0);
+  ASSERT_EQ(run_demo_on_xvfb(common + "'" + path("arvo.png") + "' --method arvo").exit_code, 0);
+  EXPECT_GT(mean_absolute_difference(read_exr_image(path("ltc.png")), read_exr_image(path("arvo.png"))), 1.0 / 255);
+}
+
+TEST_F(DemoTool, VulkanWithoutADriverExitsWithOneNamingTheCall) {
+  SHCLIP_REQUIRE_XVFB_RUN();
+  // No Vulkan driver (the loader finds no ICD): no surface extensions to create an instance with.
+  const ProgramRun demo = run("VK_ICD_FILENAMES=/nonexistent/icd.json '" + kXvfbRun + "' -a -s '-screen 0 640x480x24' '" +
+                              kDemo + "' '" + kScene + "' --size 160x90 --frames 1 --backend vulkan");
+  EXPECT_EQ(demo.exit_code, 1) << demo.output;
+  EXPECT_NE(demo.output.find("shclip-demo: error:"), std::string::npos) << demo.output;
+  EXPECT_NE(demo.output.find("glfwGetRequiredInstanceExtensions"), std::string::npos) << demo.output;
 }
 
 }  // namespace

@@ -7,28 +7,14 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 
+#include "glfw_window_support.h"
+
 namespace shclip::host {
-namespace {
-
-std::string last_glfw_error() {
-  const char* description = nullptr;
-  const int code = glfwGetError(&description);
-  if (code == GLFW_NO_ERROR) return "no GLFW error reported";
-  return description ? description : "GLFW error " + std::to_string(code);
-}
-
-}  // namespace
 
 DemoWindow::DemoWindow(const std::string& title, int width, int height) {
-  if (!glfwInit()) {
-    const char* display = std::getenv("DISPLAY");
-    throw std::runtime_error("cannot initialise GLFW (" + last_glfw_error() + ")" +
-                             (display && *display ? std::string()
-                                                  : "; DISPLAY is not set: run it on a desktop or under xvfb-run"));
-  }
+  initialise_glfw();
   glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_API);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -44,6 +30,7 @@ DemoWindow::DemoWindow(const std::string& title, int width, int height) {
                              " window with an OpenGL 4.5 core context through EGL (" + error + ")");
   }
   glfwMakeContextCurrent(window_);
+  texture_ = std::make_unique<ImageTexture>();
   glfwSwapInterval(0);  // the renderer's frame time, not the display's refresh, paces the loop
   glfwGetFramebufferSize(window_, &framebuffer_width_, &framebuffer_height_);
   description_ = std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + " on " +
@@ -66,6 +53,7 @@ DemoWindow::~DemoWindow() { shut_down(); }
 
 void DemoWindow::shut_down() {
   if (window_) glfwMakeContextCurrent(window_);
+  texture_.reset();
   if (imgui_opengl_) ImGui_ImplOpenGL3_Shutdown();
   if (imgui_glfw_) ImGui_ImplGlfw_Shutdown();
   if (imgui_context_) ImGui::DestroyContext();
@@ -84,13 +72,15 @@ void DemoWindow::begin_frame(const ScriptedMouse* mouse) {
   make_current();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();  // reads the real mouse into ImGui's IO ...
-  if (mouse) {                // ... which the script overrides before ImGui::NewFrame uses it
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = ImVec2(mouse->x, mouse->y);
-    io.MouseDown[ImGuiMouseButton_Left] = mouse->left_button_down;
-    io.MouseWheel += mouse->wheel_steps;
-  }
+  override_imgui_mouse(mouse);  // ... which a script overrides before ImGui::NewFrame uses it
   ImGui::NewFrame();
+}
+
+void DemoWindow::show_image(const std::vector<std::uint8_t>& rgb, int width, int height) {
+  make_current();
+  texture_->upload(rgb, width, height);
+  ImGui::GetBackgroundDrawList()->AddImage(texture_->imgui_texture_id(), ImVec2(0.0f, 0.0f),
+                                           ImVec2(static_cast<float>(width), static_cast<float>(height)));
 }
 
 void DemoWindow::render_imgui() {
@@ -107,7 +97,7 @@ bool DemoWindow::should_close() const { return glfwWindowShouldClose(window_); }
 
 void DemoWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
-std::vector<std::uint8_t> DemoWindow::read_back_buffer() const {
+std::vector<std::uint8_t> DemoWindow::read_back_buffer() {
   const std::size_t row = static_cast<std::size_t>(framebuffer_width_) * 3;
   std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(framebuffer_height_));
   glReadBuffer(GL_BACK);

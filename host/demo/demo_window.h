@@ -13,24 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "image_texture.h"
+#include "presenting_window.h"
+
 struct GLFWwindow;
 
 namespace shclip::host {
 
-// Mouse state that replaces the real one for a frame (scripted input in tests): the cursor in
-// window pixels, the left button, wheel steps (added to the real ones).
-struct ScriptedMouse {
-  float x = 0, y = 0;
-  bool left_button_down = false;
-  float wheel_steps = 0;
-};
-
-class DemoWindow {
+class DemoWindow final : public PresentingWindow {
  public:
   // A width x height window (not resizable: the renderer draws at that size) with ImGui set up.
   // Throws std::runtime_error naming the problem (no display, no OpenGL 4.5 context, ...).
   DemoWindow(const std::string& title, int width, int height);
-  ~DemoWindow();
+  ~DemoWindow() override;
   DemoWindow(const DemoWindow&) = delete;
   DemoWindow& operator=(const DemoWindow&) = delete;
 
@@ -38,24 +33,28 @@ class DemoWindow {
   void make_current();
   // Processes events and starts an ImGui frame (makes the context current first); with `mouse`,
   // ImGui sees that mouse state instead of the real one (before it decides what the mouse is over).
-  void begin_frame(const ScriptedMouse* mouse = nullptr);
+  void begin_frame(const ScriptedMouse* mouse = nullptr) override;
+  // Uploads the image to a texture of the window's context (image_texture.h; makes the context
+  // current) and has ImGui draw it as the background (GetBackgroundDrawList()->AddImage).
+  void show_image(const std::vector<std::uint8_t>& rgb, int width, int height) override;
   // Draws ImGui's frame into the back buffer (the context must be current); then the back buffer
   // may be read (read_back_buffer) before present() shows it.
-  void render_imgui();
-  void present();
-  bool should_close() const;
-  void request_close();
+  void render_imgui() override;
+  void present() override;
+  bool should_close() const override;
+  void request_close() override;
 
   // The back buffer's pixels, RGB8, row 0 at the top, framebuffer_width x framebuffer_height.
-  std::vector<std::uint8_t> read_back_buffer() const;
-  int framebuffer_width() const { return framebuffer_width_; }
-  int framebuffer_height() const { return framebuffer_height_; }
+  std::vector<std::uint8_t> read_back_buffer() override;
+  int framebuffer_width() const override { return framebuffer_width_; }
+  int framebuffer_height() const override { return framebuffer_height_; }
   // "OpenGL <version> on <renderer>" of the window's context.
-  const std::string& description() const { return description_; }
+  const std::string& description() const override { return description_; }
 
  private:
   void shut_down();  // ImGui's backends and context, the window, GLFW (what was made)
   GLFWwindow* window_ = nullptr;
+  std::unique_ptr<ImageTexture> texture_;  // made with the context, destroyed with it current
   bool imgui_context_ = false, imgui_glfw_ = false, imgui_opengl_ = false;
   int framebuffer_width_ = 0, framebuffer_height_ = 0;
   std::string description_;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # The demo's keys and panel through real X events (issue 5: automated keyboard and panel tests).
 # Run under xvfb-run:
-#   real_input_test.sh DEMO SCENE
+#   real_input_test.sh DEMO SCENE [OPTION...]
+# (OPTIONs are passed to the demo, e.g. --backend vulkan.)
 # Starts shclip-demo (ltc, 256 x 128, the panel shown, interactive), waits until it prints "window
 # ready", then with xdotool (XTEST: what a mouse and a keyboard do): clicks the left end of the
 # panel's exposure slider (window pixel (15, 87), its third row, measured on a screenshot; the
@@ -15,9 +16,10 @@
 set -eu
 demo=$1
 scene=$2
+shift 2
 output=$(mktemp)
 trap 'rm -f "$output"' EXIT
-"$demo" "$scene" --size 256x128 --method ltc >"$output" 2>&1 &
+"$demo" "$scene" --size 256x128 --method ltc "$@" >"$output" 2>&1 &
 pid=$!
 waited=0
 until grep -q 'window ready' "$output"; do

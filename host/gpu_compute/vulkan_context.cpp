@@ -36,14 +36,40 @@ void check_vulkan(VkResult result, const char* what) {
     throw std::runtime_error(std::string("Vulkan: ") + what + " failed (" + vulkan_result_text(result) + ")");
 }
 
+void image_barrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
+                   VkAccessFlags source_access, VkAccessFlags destination_access, VkPipelineStageFlags source_stage,
+                   VkPipelineStageFlags destination_stage) {
+  VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  barrier.srcAccessMask = source_access;
+  barrier.dstAccessMask = destination_access;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(commands, source_stage, destination_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
 VulkanContext::VulkanContext(const char* application_name, const QueueFamilyFilter& accepts_family,
-                             const std::string& requirement) {
+                             const std::string& requirement)
+    : VulkanContext(
+          application_name, {},
+          [&accepts_family](VkInstance, VkPhysicalDevice, std::uint32_t, const VkQueueFamilyProperties& family) {
+            return accepts_family(family);
+          },
+          requirement) {}
+
+VulkanContext::VulkanContext(const char* application_name, const std::vector<const char*>& instance_extensions,
+                             const DeviceQueueFamilyFilter& accepts_family, const std::string& requirement) {
   ensure_runtime_dir();
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = application_name;
   app.apiVersion = VK_API_VERSION_1_1;
   VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   instance_info.pApplicationInfo = &app;
+  instance_info.enabledExtensionCount = static_cast<std::uint32_t>(instance_extensions.size());
+  instance_info.ppEnabledExtensionNames = instance_extensions.empty() ? nullptr : instance_extensions.data();
   const VkResult result = vkCreateInstance(&instance_info, nullptr, &instance_);
   if (result != VK_SUCCESS) {
     instance_ = VK_NULL_HANDLE;
@@ -65,7 +91,7 @@ VulkanContext::VulkanContext(const char* application_name, const QueueFamilyFilt
     vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, families.data());
     int family = -1;
     for (std::uint32_t f = 0; f < family_count; ++f)
-      if (accepts_family(families[f])) {
+      if (accepts_family(instance_, candidate, f, families[f])) {
         family = static_cast<int>(f);
         break;
       }
@@ -186,11 +212,21 @@ void VulkanContext::begin(const VulkanCommands& commands) const {
   check_vulkan(vkBeginCommandBuffer(commands.buffer, &begin_info), "vkBeginCommandBuffer");
 }
 
-void VulkanContext::submit_and_wait(const VulkanCommands& commands) const {
+void VulkanContext::submit_and_wait(const VulkanCommands& commands, VkSemaphore wait, VkPipelineStageFlags wait_stage,
+                                    VkSemaphore signal) const {
   check_vulkan(vkEndCommandBuffer(commands.buffer), "vkEndCommandBuffer");
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &commands.buffer;
+  if (wait) {
+    submit.waitSemaphoreCount = 1;
+    submit.pWaitSemaphores = &wait;
+    submit.pWaitDstStageMask = &wait_stage;
+  }
+  if (signal) {
+    submit.signalSemaphoreCount = 1;
+    submit.pSignalSemaphores = &signal;
+  }
   check_vulkan(vkResetFences(device_, 1, &commands.fence), "vkResetFences");
   check_vulkan(vkQueueSubmit(queue_, 1, &submit, commands.fence), "vkQueueSubmit");
   check_vulkan(vkWaitForFences(device_, 1, &commands.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");

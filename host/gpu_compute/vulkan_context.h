@@ -19,6 +19,13 @@ std::string vulkan_result_text(VkResult result);
 // Throws std::runtime_error "Vulkan: <what> failed (VkResult <number>)" unless result is VK_SUCCESS.
 void check_vulkan(VkResult result, const char* what);
 
+// Records a pipeline barrier on the colour aspect (mip 0, layer 0) of `image`: the layout
+// transition from -> to, making source_access at source_stage visible to destination_access at
+// destination_stage.
+void image_barrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
+                   VkAccessFlags source_access, VkAccessFlags destination_access, VkPipelineStageFlags source_stage,
+                   VkPipelineStageFlags destination_stage);
+
 // A buffer bound to host-visible, host-coherent memory, mapped for its lifetime.
 struct VulkanBuffer {
   VkBuffer buffer = VK_NULL_HANDLE;
@@ -45,6 +52,13 @@ class VulkanContext {
   // accepted by `accepts_family` (its first such family). Throws std::runtime_error when there is
   // no instance, or no such device ("no Vulkan 1.1 device with <requirement> (...)").
   VulkanContext(const char* application_name, const QueueFamilyFilter& accepts_family, const std::string& requirement);
+  // The same with instance extensions enabled (e.g. a window system's surface extensions) and a
+  // filter that also sees the instance, the device and the family's index (e.g. to ask whether the
+  // family can present to a display).
+  using DeviceQueueFamilyFilter =
+      std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family_index, const VkQueueFamilyProperties&)>;
+  VulkanContext(const char* application_name, const std::vector<const char*>& instance_extensions,
+                const DeviceQueueFamilyFilter& accepts_family, const std::string& requirement);
   ~VulkanContext();
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;
@@ -81,8 +95,10 @@ class VulkanContext {
   void destroy(VulkanCommands& commands) const;
   // Resets the command buffer and begins recording it (to be submitted once).
   void begin(const VulkanCommands& commands) const;
-  // Ends the recording, submits it to the queue and waits for the fence.
-  void submit_and_wait(const VulkanCommands& commands) const;
+  // Ends the recording, submits it to the queue and waits for the fence; the submission waits for
+  // `wait` (at `wait_stage`) and signals `signal` where they are given.
+  void submit_and_wait(const VulkanCommands& commands, VkSemaphore wait = VK_NULL_HANDLE,
+                       VkPipelineStageFlags wait_stage = 0, VkSemaphore signal = VK_NULL_HANDLE) const;
 
  private:
   VkInstance instance_ = VK_NULL_HANDLE;

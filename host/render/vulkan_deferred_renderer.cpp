@@ -268,16 +268,7 @@ struct VulkanDeferredRenderer::Implementation {
   static void image_barrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
                             VkAccessFlags source_access, VkAccessFlags destination_access,
                             VkPipelineStageFlags source_stage, VkPipelineStageFlags destination_stage) {
-    VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    barrier.srcAccessMask = source_access;
-    barrier.dstAccessMask = destination_access;
-    barrier.oldLayout = from;
-    barrier.newLayout = to;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = image;
-    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(commands, source_stage, destination_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+    gpu::image_barrier(commands, image, from, to, source_access, destination_access, source_stage, destination_stage);
   }
 
   // The two LTC textures (64 x 64 RGBA32F, texel x = roughness index, y = view index:
