@@ -15,9 +15,11 @@ packages=(
   # the OpenGL (EGL) and Vulkan backends: headers, loaders, and the software drivers llvmpipe and
   # lavapipe that run them on a machine without a GPU
   libegl-dev libgl-dev libgl1-mesa-dri libvulkan-dev mesa-vulkan-drivers
-  # shclip-demo (host/demo): the GLFW window, the Dear ImGui panel (a static library with its GLFW
-  # and OpenGL 3 backends), libOpenGL for the window context's GL calls; xvfb and xauth give its
-  # screenshot tests a virtual X display (xvfb-run); xdotool sends real key presses in its keyboard test
+  # shclip-demo (host/demo): the GLFW window, the Dear ImGui panel (a static library with its GLFW,
+  # OpenGL 3 and Vulkan backends; --backend vulkan presents through lavapipe's X11 surface on
+  # Xvfb, from mesa-vulkan-drivers above), libOpenGL for the window context's GL calls; xvfb and
+  # xauth give its screenshot tests a virtual X display (xvfb-run); xdotool sends real key presses
+  # in its keyboard test
   libglfw3-dev libimgui-dev libopengl-dev xvfb xauth xdotool
   # the fuzz targets (libFuzzer)
   clang libclang-rt-14-dev

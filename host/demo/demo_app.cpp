@@ -250,6 +250,7 @@ void DemoApp::print_summary(int frames) const {
               options_.scene.c_str(), options_.width, options_.height, shading_method_name(settings_.method),
               order.c_str(), frames, readout_.frame_milliseconds, readout_.lighting_milliseconds,
               readout_.median_frame_milliseconds, renderer_->timer_source());
+  std::printf("device: %s\n", readout_.device.c_str());
   std::printf("reference: %s\n", readout_.reference_status.c_str());
   const glm::dvec3 position = scene_.camera.position();
   std::printf("frame_ms=%.4f median_frame_ms=%.4f camera=%.6f,%.6f,%.6f yaw=%.4f pitch=%.4f zoom=%.4f exposure=%.2f",
