@@ -50,6 +50,12 @@ if(SHCLIP_BUILD_TESTS)
     message(STATUS "xvfb-run not found: the demo's screenshot tests will skip (install xvfb and xauth)")
     set(SHCLIP_XVFB_RUN "")
   endif()
+  # The renderer behind the loop, both backends (label render: an OpenGL context and a Vulkan
+  # device, llvmpipe and lavapipe on CI; no display).
+  add_executable(demo_renderer_test demo_renderer_test.cpp)
+  target_link_libraries(demo_renderer_test PRIVATE shclip_host_demo shclip_host_render_vulkan GTest::gtest_main)
+  target_compile_definitions(demo_renderer_test PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")
+  gtest_discover_tests(demo_renderer_test PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 60)
   add_executable(demo_tool_test demo_tool_test.cpp)
   target_link_libraries(demo_tool_test PRIVATE shclip_host_render GTest::gtest_main)
   target_compile_definitions(demo_tool_test PRIVATE SHCLIP_DEMO_PATH="$<TARGET_FILE:shclip-demo>"
