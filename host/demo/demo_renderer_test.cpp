@@ -18,16 +18,6 @@
 namespace shclip::host {
 namespace {
 
-// The largest |second - 2 first| / max(|2 first|, 1e-3) over the values.
-double largest_deviation_from_double(const RgbImage& first, const RgbImage& second) {
-  double largest = 0;
-  for (std::size_t i = 0; i < first.values.size(); ++i) {
-    const double doubled = 2.0 * first.values[i];
-    largest = std::max(largest, std::abs(second.values[i] - doubled) / std::max(std::abs(doubled), 1e-3));
-  }
-  return largest;
-}
-
 void expect_light_edits_take_effect(DemoBackend backend, const std::string& timer_source) {
   Scene scene = load_test_scene("room_spheres.gltf");
   std::unique_ptr<DemoRenderer> renderer;

@@ -17,16 +17,6 @@
 namespace shclip::host {
 namespace {
 
-// The largest |second - 2 first| / max(|2 first|, 1e-3) over the values.
-double largest_deviation_from_double(const RgbImage& first, const RgbImage& second) {
-  double largest = 0;
-  for (std::size_t i = 0; i < first.values.size(); ++i) {
-    const double doubled = 2.0 * first.values[i];
-    largest = std::max(largest, std::abs(second.values[i] - doubled) / std::max(std::abs(doubled), 1e-3));
-  }
-  return largest;
-}
-
 TEST(GlDeferredRendererLights, UpdateLightsUploadsTheEditedRadiance) {
   Scene scene = load_test_scene("room_spheres.gltf");
   std::string error;

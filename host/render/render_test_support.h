@@ -4,6 +4,8 @@
 // skipped). Needs SHCLIP_SCENES_DIRECTORY (CMakeLists.txt).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <string>
@@ -18,6 +20,17 @@
 namespace shclip::host {
 
 inline constexpr int kTestWidth = 64, kTestHeight = 36;
+
+// The largest |second - 2 first| / max(|2 first|, 1e-3) over the values (the light-edit tests:
+// doubling every radiance doubles every pixel).
+inline double largest_deviation_from_double(const RgbImage& first, const RgbImage& second) {
+  double largest = 0;
+  for (std::size_t i = 0; i < first.values.size(); ++i) {
+    const double doubled = 2.0 * first.values[i];
+    largest = std::max(largest, std::abs(second.values[i] - doubled) / std::max(std::abs(doubled), 1e-3));
+  }
+  return largest;
+}
 
 // assets/scenes/<scene_file>.
 inline Scene load_test_scene(const std::string& scene_file) {
