@@ -322,9 +322,12 @@ TEST_F(DemoTool, VulkanScriptedMouseDragOrbitsAndMethodChangesTheImage) {
 TEST_F(DemoTool, VulkanWithoutADriverExitsWithOneNamingTheCall) {
   SHCLIP_REQUIRE_XVFB_RUN();
   // No Vulkan driver (the loader finds no ICD): no surface extensions to create an instance with.
-  const ProgramRun demo = run("VK_ICD_FILENAMES=/nonexistent/icd.json '" + kXvfbRun + "' -a -s '-screen 0 640x480x24' '" +
-                              kDemo + "' '" + kScene + "' --size 160x90 --frames 1 --backend vulkan");
-  EXPECT_EQ(demo.exit_code, 1) << demo.output;
+  // The demo's own exit code is printed inside xvfb-run: when the program exits at once, xvfb-run
+  // sometimes fails to clean up its temporary directory and exits with 5 instead.
+  const ProgramRun demo = run("VK_ICD_FILENAMES=/nonexistent/icd.json '" + kXvfbRun + "' -a -s '-screen 0 640x480x24' " +
+                              "sh -c \"'" + kDemo + "' '" + kScene +
+                              "' --size 160x90 --frames 1 --backend vulkan; echo demo_exit_code=\\$?\"");
+  EXPECT_EQ(value_of(demo.output, "demo_exit_code"), "1") << demo.output;
   EXPECT_NE(demo.output.find("shclip-demo: error:"), std::string::npos) << demo.output;
   EXPECT_NE(demo.output.find("glfwGetRequiredInstanceExtensions"), std::string::npos) << demo.output;
 }
