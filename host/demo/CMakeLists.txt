@@ -71,7 +71,9 @@ if(SHCLIP_BUILD_TESTS)
     add_test(NAME demo_real_input
              COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
                      ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf)
-    set_tests_properties(demo_real_input PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
+    # RUN_SERIAL: real input is timed (keys held 0.2 s, under Dear ImGui's 0.25 s key repeat); with
+    # other tests beside it on 2 cores frames took longer than that and keys were missed.
+    set_tests_properties(demo_real_input PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display RUN_SERIAL ON)
     # The same keys and click in the Vulkan window (--backend vulkan: a Vulkan surface on Xvfb,
     # lavapipe). 256 x 144, not the script's 256 x 128: the Vulkan renderer's arvo does not finish
     # a frame at a height of 128 on lavapipe (shclip-render --backend vulkan --method arvo --size
@@ -79,7 +81,7 @@ if(SHCLIP_BUILD_TESTS)
     add_test(NAME demo_real_input_vulkan
              COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
                      ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf --backend vulkan --size 256x144)
-    set_tests_properties(demo_real_input_vulkan PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display)
+    set_tests_properties(demo_real_input_vulkan PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display RUN_SERIAL ON)
   else()
     message(STATUS "xvfb-run or xdotool not found: the demo's real-input test is not built (install xvfb and xdotool)")
   endif()
