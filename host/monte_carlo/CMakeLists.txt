@@ -16,8 +16,10 @@ if(SHCLIP_MC_GLSLANG_VALIDATOR)
     else()
       set(flags --quiet -G)
     endif()
-    # The default, the balance heuristic, and each strategy alone.
-    foreach(setting DEFAULT SHCLIP_MC_MIS_HEURISTIC=1 SHCLIP_MC_STRATEGY=1 SHCLIP_MC_STRATEGY=2)
+    # The default, the balance heuristic, each strategy alone, and the shadowed and residual
+    # integrands (with the BVH traversal).
+    foreach(setting DEFAULT SHCLIP_MC_MIS_HEURISTIC=1 SHCLIP_MC_STRATEGY=1 SHCLIP_MC_STRATEGY=2 SHCLIP_MC_INTEGRAND=1
+                    SHCLIP_MC_INTEGRAND=2)
       string(MAKE_C_IDENTIFIER ${setting} name)
       add_test(NAME monte_carlo_lighting_glsl_compiles_${target}_${name}
         COMMAND ${SHCLIP_MC_GLSLANG_VALIDATOR} ${flags} -D${setting}
@@ -37,7 +39,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR NOT TARGET shclip_host_reference)
 endif()
 
 # The GLSL compiled as C++ (test-only), with the reference it is checked against.
-add_library(shclip_host_monte_carlo_glsl_shim STATIC monte_carlo_glsl_shim.cpp)
+add_library(shclip_host_monte_carlo_glsl_shim STATIC monte_carlo_glsl_shim.cpp visibility_glsl_shim.cpp)
 target_include_directories(shclip_host_monte_carlo_glsl_shim
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/glsl ${PROJECT_SOURCE_DIR}/tests/glsl)
@@ -60,9 +62,10 @@ foreach(variant "light_sampling_only;SHCLIP_MC_STRATEGY=1" "brdf_sampling_only;S
   target_sources(shclip_host_monte_carlo_glsl_shim PRIVATE $<TARGET_OBJECTS:shclip_host_monte_carlo_glsl_${name}>)
 endforeach()
 
-# Fast tests (label unit): the samplers and densities, and the estimator's mean within 4 standard
-# errors of the exact value.
-shclip_add_host_unit_tests(shclip_host_monte_carlo_glsl_shim monte_carlo_sampling_test monte_carlo_estimator_test)
+# Fast tests (label unit): the samplers and densities, the estimator's mean within 4 standard
+# errors of the exact value, and the shadow rays' BVH traversal against host/raycast's.
+shclip_add_host_unit_tests(shclip_host_monte_carlo_glsl_shim monte_carlo_sampling_test monte_carlo_estimator_test
+                           triangle_bvh_visibility_test)
 
 # Slow test (label accuracy): the error falls like 1 / sqrt(samples), and the variance figures of
 # README.md.

@@ -7,7 +7,8 @@ endif()
 find_package(Threads REQUIRED)
 
 shclip_add_host_library(shclip_host_raycast
-  ray_triangle_intersection.cpp triangle_bvh.cpp scene_ray_caster.cpp camera_rays.cpp gbuffer.cpp)
+  ray_triangle_intersection.cpp triangle_bvh.cpp triangle_bvh_gpu_layout.cpp scene_ray_caster.cpp camera_rays.cpp
+  gbuffer.cpp)
 add_library(shclip::host_raycast ALIAS shclip_host_raycast)
 target_link_libraries(shclip_host_raycast PUBLIC shclip_host_scene Threads::Threads)
 

@@ -38,11 +38,6 @@ class TriangleBvh {
   std::optional<BvhHit> intersect(const Ray& ray) const;
   std::optional<BvhHit> intersect_brute_force(const Ray& ray) const;
 
-  const std::vector<BvhTriangle>& triangles() const { return triangles_; }
-  std::size_t node_count() const { return nodes_.size(); }
-  int depth() const { return depth_; }
-
- private:
   struct Node {
     glm::dvec3 lower{0.0};
     glm::dvec3 upper{0.0};
@@ -50,6 +45,16 @@ class TriangleBvh {
     std::uint32_t count = 0;  // leaf: triangle count (> 0); interior: 0
   };
 
+  const std::vector<BvhTriangle>& triangles() const { return triangles_; }
+  std::size_t node_count() const { return nodes_.size(); }
+  int depth() const { return depth_; }
+  // The tree as built (node 0 the root; empty without triangles) and the permutation its leaves
+  // index: leaf triangle i of a node is triangles()[triangle_order()[first + i]]. For flattening
+  // the tree into other layouts (triangle_bvh_gpu_layout.h).
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<std::uint32_t>& triangle_order() const { return triangle_order_; }
+
+ private:
   void build(std::uint32_t node_index, std::uint32_t begin, std::uint32_t end, int depth);
 
   std::vector<BvhTriangle> triangles_;

@@ -31,7 +31,8 @@
 // vertices run counter-clockwise (Newell normal), a one-sided light gives 0 to a point behind its
 // plane, a two-sided light lights both sides; a point in the light's plane gets 0. The part of the
 // light below the point's horizon contributes 0 (the polygon is clipped to it), and so does a view
-// at or below the horizon. No shadows: the scene is unshadowed, like the reference.
+// at or below the horizon. No shadows by default: the scene is unshadowed, like the reference;
+// SHCLIP_MC_INTEGRAND 1 or 2 (below) multiplies each sample by its visibility V or by V - 1.
 //
 // Concave lights: the fan of a concave polygon has triangles of both orientations that overlap.
 // Each fan triangle carries the sign s_t = +-1 of its winding relative to the polygon's, so that
@@ -66,6 +67,22 @@
 //   SHCLIP_MC_STRATEGY             0 (default): both strategies with MIS; 1: light sampling only;
 //                                  2: BRDF sampling only (unbiased too, for comparisons and
 //                                  debugging: README.md gives the variance of each).
+//   SHCLIP_MC_INTEGRAND            0 (default): L f cos, unshadowed; 1: V L f cos, shadowed;
+//                                  2: (V - 1) L f cos, the occluded residual of a control variate
+//                                  (Belcour et al. 2018, Sec. 5.2, Eq. 17: the unshadowed integral
+//                                  computed exactly plus this estimate is the shadowed radiance;
+//                                  each sample's value is <= 0 and is kept as is, never clamped).
+//                                  V is 1 when the segment from the point to the sample's point on
+//                                  the light is unblocked, else 0. With 1 or 2 the includer defines
+//                                  before this include
+//                                    float shclip_mc_segment_visibility(vec3 origin, vec3 direction, float t_max)
+//                                  (1 when nothing blocks origin + t direction for 0 < t < t_max;
+//                                  direction unit, world space; e.g. triangle_bvh_visibility.glsl)
+//                                  and SHCLIP_MC_VISIBILITY_EPSILON (a length, may be a uniform):
+//                                  the segment starts at the point moved by epsilon along the
+//                                  shading normal (off the receiver's own surface) and ends
+//                                  epsilon (in t) before the light's plane (so neither the light
+//                                  nor a surface in its plane blocks it).
 #ifndef SHCLIP_MC_MAX_LIGHT_VERTICES
 #define SHCLIP_MC_MAX_LIGHT_VERTICES 8
 #endif
@@ -74,6 +91,9 @@
 #endif
 #ifndef SHCLIP_MC_STRATEGY
 #define SHCLIP_MC_STRATEGY 0
+#endif
+#ifndef SHCLIP_MC_INTEGRAND
+#define SHCLIP_MC_INTEGRAND 0
 #endif
 // Clipping an n-gon to a plane keeps at most n vertices and adds two per run of kept ones, so at
 // most 3n/2 vertices; a fan over them has at most that minus 2 triangles.
@@ -193,6 +213,14 @@ struct ShclipMcPreparedLight {
   float winding_signs[SHCLIP_MC_MAX_FAN_TRIANGLES];    // s_t: +1 winds like the polygon, -1 against
   int triangle_count;                                   // 0: the light contributes nothing
   float total_solid_angle;                              // sum of |Omega_t|
+  // The light's plane relative to the point in the shading frame: dot(plane_normal, p) =
+  // plane_offset for its points p (the Newell normal and its product with the vertex mean), and
+  // the point and its shading frame in world space (set by shclip_mc_estimate_polygon_light):
+  // what a shadow ray needs (SHCLIP_MC_INTEGRAND 1 and 2).
+  vec3 plane_normal;
+  float plane_offset;
+  vec3 world_position;
+  ShclipShadingFrame frame;
 };
 
 // vertices: the light's vertices relative to the point, in the shading frame (any lengths).
@@ -212,6 +240,10 @@ ShclipMcPreparedLight shclip_mc_prepare_light(vec3 vertices[SHCLIP_MC_MAX_LIGHT_
   }
   vec3 centroid_direction = count > 0 ? vertex_sum / float(count) : vec3(0.0);
   float side = shclip_dot(newell, centroid_direction);
+  light.plane_normal = newell;
+  light.plane_offset = side;
+  light.world_position = vec3(0.0);
+  light.frame = shclip_make_shading_frame(vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0));
   // side / (|newell| |centroid|) is the distance to the plane over the distance to the centroid;
   // below 64 float epsilons the point is in the plane within rounding (the fan's windings would be
   // noise): 0, as for a point exactly in the plane.
@@ -426,6 +458,32 @@ float shclip_mc_mis_weight(float pdf, float other_pdf) {
 #endif
 
 // ---------------------------------------------------------------------------------------------
+// Shadows (SHCLIP_MC_INTEGRAND 1 and 2).
+
+// The factor of a sample in direction l (unit, shading frame, towards the light): V shadowed,
+// V - 1 for the occluded residual (unshadowed, SHCLIP_MC_INTEGRAND 0, multiplies by nothing). The
+// shadow ray starts at the point moved by epsilon along the normal (z) and ends epsilon before the
+// light's plane, where the ray from that origin meets it: t = (plane_offset - epsilon
+// plane_normal.z) / (plane_normal . l).
+#if !defined(SHCLIP_MC_INTEGRAND_FACTOR) && SHCLIP_MC_INTEGRAND != 0
+#define SHCLIP_MC_INTEGRAND_FACTOR
+float shclip_mc_integrand_factor(ShclipMcPreparedLight light, vec3 l) {
+  float epsilon = SHCLIP_MC_VISIBILITY_EPSILON;
+  float t_plane = (light.plane_offset - epsilon * light.plane_normal.z) / shclip_dot(light.plane_normal, l);
+  vec3 origin = light.world_position + light.frame.normal * epsilon;
+  vec3 direction = light.frame.tangent * l.x + light.frame.bitangent * l.y + light.frame.normal * l.z;
+  float visibility = shclip_is_finite(t_plane) && t_plane > epsilon
+                         ? shclip_mc_segment_visibility(origin, direction, t_plane - epsilon)
+                         : 1.0;
+#if SHCLIP_MC_INTEGRAND == 1
+  return visibility;
+#else
+  return visibility - 1.0;
+#endif
+}
+#endif
+
+// ---------------------------------------------------------------------------------------------
 // The estimator.
 
 #ifndef SHCLIP_MC_ESTIMATE_POLYGON_LIGHT
@@ -449,6 +507,9 @@ vec3 shclip_mc_estimate_one_sample(ShclipMcPreparedLight light, ShclipGgxMateria
     float weight =
         light_sample.winding_sign * l.z * shclip_mc_mis_weight(light_pdf, brdf_pdf) * light.total_solid_angle;
     vec3 contribution = shclip_evaluate_brdf(material, view, l) * weight;
+#if SHCLIP_MC_INTEGRAND != 0
+    if (weight != 0.0 && shclip_is_finite(contribution)) contribution = contribution * shclip_mc_integrand_factor(light, l);
+#endif
     if (shclip_is_finite(contribution)) estimate += contribution;
   }
   // BRDF sampling: weight (sum_t s_t 1_t(l)) f cos / p_B x w_B.
@@ -463,6 +524,9 @@ vec3 shclip_mc_estimate_one_sample(ShclipMcPreparedLight light, ShclipGgxMateria
       float light_pdf = coverage.y / light.total_solid_angle;
       float weight = coverage.x * l.z * shclip_mc_mis_weight(brdf_pdf, light_pdf) / brdf_pdf;
       vec3 contribution = shclip_evaluate_brdf(material, view, l) * weight;
+#if SHCLIP_MC_INTEGRAND != 0
+      if (weight != 0.0 && shclip_is_finite(contribution)) contribution = contribution * shclip_mc_integrand_factor(light, l);
+#endif
       if (shclip_is_finite(contribution)) estimate += contribution;
     }
   }
@@ -480,6 +544,8 @@ vec3 shclip_mc_estimate_polygon_light(vec3 position, vec3 normal, vec3 view, Shc
   int count = clamp(vertex_count, 0, SHCLIP_MC_MAX_LIGHT_VERTICES);
   for (int i = 0; i < count; ++i) local_vertices[i] = shclip_to_shading_frame(frame, light_vertices[i] - position);
   ShclipMcPreparedLight light = shclip_mc_prepare_light(local_vertices, count, two_sided);
+  light.world_position = position;
+  light.frame = frame;
   float specular_probability = shclip_mc_specular_lobe_probability(material, local_view);
   uint random_base = shclip_mc_random_base(seed);
   bool lit_and_visible = frame.cos_theta_view > 0.0 && light.triangle_count > 0;

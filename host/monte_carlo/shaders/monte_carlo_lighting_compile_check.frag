@@ -2,6 +2,24 @@
 // Compile check of monte_carlo_lighting.glsl (host/monte_carlo/CMakeLists.txt): a minimal lighting
 // pass that calls the estimator, so that glslangValidator checks it for Vulkan and OpenGL.
 #extension GL_GOOGLE_include_directive : require
+#if defined(SHCLIP_MC_INTEGRAND) && SHCLIP_MC_INTEGRAND != 0
+// Shadowed (1) or the occluded residual (2): shadow rays through triangle_bvh_visibility.glsl.
+layout(std430, binding = 1) readonly buffer Nodes {
+  vec4 shclip_bvh_nodes[];
+};
+layout(std430, binding = 2) readonly buffer Triangles {
+  vec4 shclip_bvh_triangles[];
+};
+layout(binding = 3, std140) uniform Visibility {
+  int shclip_bvh_node_count;
+  float visibility_epsilon;
+};
+#include "shaders/triangle_bvh_visibility.glsl"
+float shclip_mc_segment_visibility(vec3 origin, vec3 direction, float t_max) {
+  return shclip_trace_visibility(origin, direction, 0.0, t_max).occluded ? 0.0 : 1.0;
+}
+#define SHCLIP_MC_VISIBILITY_EPSILON visibility_epsilon
+#endif
 #include "shaders/monte_carlo_lighting.glsl"
 
 layout(location = 0) in vec3 world_position;
