@@ -15,7 +15,7 @@ endif()
 set(render_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${render_generated})
 file(GLOB_RECURSE render_glsl_library CONFIGURE_DEPENDS ${SHCLIP_GLSL_INCLUDE_DIR}/shclip/*.glsl
-     ${PROJECT_SOURCE_DIR}/host/monte_carlo/shaders/*.glsl)
+     ${PROJECT_SOURCE_DIR}/host/monte_carlo/shaders/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
 function(shclip_embed_glsl_shader source symbol out_variable)
   get_filename_component(name ${source} NAME)
   set(resolved ${render_generated}/${name}.resolved)
@@ -43,7 +43,7 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/ray_march.frag kRen
 
 shclip_add_host_library(shclip_host_render
   shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp lighting_shader_variant.cpp gl_deferred_renderer.cpp
-  error_heat_map.cpp roughness_range.cpp
+  error_heat_map.cpp roughness_range.cpp shadow_rays.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
 target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh
@@ -68,7 +68,8 @@ if(SHCLIP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test
-                    gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test render_tool_test)
+                    gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test render_tool_test
+                    gl_deferred_renderer_shadow_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")

@@ -17,6 +17,7 @@
 #include "lighting_shader_variant.h"
 #include "shclip/spherical_harmonic_product.h"
 #include "render_scene_data.h"
+#include "shadow_rays.h"
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
 #include "shclip/zonal_lobes.h"
@@ -86,7 +87,17 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   SceneFeatureSet drawn = deferred_renderer_features();
   drawn.add(SceneFeature::emitters);
   drawn.add(SceneFeature::medium);  // with the sh methods (render)
-  plan_ = make_renderer_plan(derive_scene_features(scene), drawn, "the OpenGL deferred renderer");
+  const SceneFeatureSet scene_features = derive_scene_features(scene);
+  if (options.shadows && scene_features.has(SceneFeature::shadows)) {
+    // Shadows with sh, sh-legendre and mc (draws_shadows); not yet combined with the other effects.
+    for (SceneFeature other : {SceneFeature::emitters, SceneFeature::medium})
+      if (scene_features.has(other))
+        throw NotImplementedYet(std::string("the scene calls for shadows and ") + scene_feature_name(other) +
+                                ": not implemented yet together in the OpenGL deferred renderer (render it "
+                                "without shadows)");
+    drawn.add(SceneFeature::shadows);
+  }
+  plan_ = make_renderer_plan(scene_features, drawn, "the OpenGL deferred renderer");
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
       emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));
@@ -158,6 +169,21 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, emission_profile_buffer_);
     gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(profiles.size() * sizeof(float)), profiles.data(),
                   GL_STATIC_DRAW);
+  }
+  if (plan_.features.has(SceneFeature::shadows)) {
+    // The occluders' BVH (shaders/lighting_shadows.glsl): nodes at binding 6, triangles at 7.
+    TriangleBvhGpuLayout layout = make_shadow_ray_bvh(scene);
+    shadow_bvh_node_count_ = layout.node_count;
+    shadow_ray_epsilon_ = static_cast<float>(shadow_ray_epsilon(scene));
+    for (std::vector<float>* values : {&layout.nodes, &layout.triangles})
+      if (values->empty()) values->resize(4, 0.0f);  // a buffer needs a size
+    gl.GenBuffers(2, shadow_bvh_buffers_);
+    const std::vector<float>* values[2] = {&layout.nodes, &layout.triangles};
+    for (int b = 0; b < 2; ++b) {
+      gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, shadow_bvh_buffers_[b]);
+      gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(values[b]->size() * sizeof(float)),
+                    values[b]->data(), GL_STATIC_DRAW);
+    }
   }
   const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
   gl.GenBuffers(1, &brdf_sh_buffer_);
@@ -260,12 +286,25 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   if (light_buffer_) gl.DeleteBuffers(1, &light_buffer_);
   if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
   if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
+  if (shadow_bvh_buffers_[0]) gl.DeleteBuffers(2, shadow_bvh_buffers_);
   for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
   if (empty_vertex_array_) gl.DeleteVertexArrays(1, &empty_vertex_array_);
   if (queries_[0]) gl.DeleteQueries(3, queries_);
 }
 
 const std::string& GlDeferredRenderer::device_description() const { return context_->description(); }
+
+bool GlDeferredRenderer::draws_shadows(ShadingMethod method) const {
+  return plan_.features.has(SceneFeature::shadows) &&
+         (method == ShadingMethod::sh || method == ShadingMethod::sh_legendre || method == ShadingMethod::mc);
+}
+
+RenderPlan GlDeferredRenderer::method_plan(ShadingMethod method) const {
+  if (draws_shadows(method) || !plan_.features.has(SceneFeature::shadows)) return plan_;
+  SceneFeatureSet features = plan_.features;
+  features.remove(SceneFeature::shadows);
+  return make_render_plan(features);
+}
 
 unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, double& compile_seconds) {
   if (!shading_method_uses_order(method)) order = 0;  // one variant, whatever the order
@@ -281,7 +320,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
         lighting_shader_source(method, order,
                                brdf_sh_defines_ +
                                    gpu::driver_defines(context_->description(), static_cast<int>(scene_.lights.size())),
-                               plan_, emission_order_)}},
+                               method_plan(method), emission_order_)}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +
@@ -478,6 +517,14 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_frame_index"), monte_carlo_frame);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_samples_per_frame"), monte_carlo_samples_per_frame_);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_first_frame"), monte_carlo_first_frame_);
+  // Shadows (locations -1 without SHCLIP_FEATURE_SHADOWS): the BVH and the shadow rays' settings.
+  if (shadow_bvh_buffers_[0]) {
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, shadow_bvh_buffers_[0]);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, shadow_bvh_buffers_[1]);
+    gl.Uniform1i(gl.GetUniformLocation(program, "shclip_bvh_node_count"), shadow_bvh_node_count_);
+    gl.Uniform1f(gl.GetUniformLocation(program, "visibility_epsilon"), shadow_ray_epsilon_);
+    gl.Uniform1i(gl.GetUniformLocation(program, "visibility_max_steps"), shadow_ray_max_steps_);
+  }
   // The medium's extinction (location -1, a no-op, without SHCLIP_FEATURE_MEDIUM).
   gl.Uniform1f(gl.GetUniformLocation(program, "medium_extinction"),
                scene_.medium ? static_cast<float>(scene_.medium->extinction) : 0.0f);
@@ -536,6 +583,10 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
                                         "renderer's ") + shading_method_name(method) +
                             " method (a medium is drawn by sh and sh-legendre)");
   current_order_ = order;
+  const bool progressive = method == ShadingMethod::mc || draws_shadows(method);
+  if (draws_shadows(method))
+    shadow_ray_max_steps_ = shadow_ray_max_steps(static_cast<int>(scene_.lights.size()), monte_carlo_samples_per_frame_,
+                                                 gpu::is_cpu_driver(context_->description()));
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();
   GlRenderResult result;
@@ -562,7 +613,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   for (int frame = 0; frame < frames; ++frame) {
-    if (method == ShadingMethod::mc) {
+    if (progressive) {
       // Ping-pong: last frame's running mean becomes the history this frame reads, and the
       // other target receives the new mean (frame 0 ignores the history).
       std::swap(radiance_texture_, monte_carlo_history_texture_);

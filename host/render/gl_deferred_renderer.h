@@ -62,6 +62,11 @@ int medium_march_steps_for_driver(int requested, int light_count, int max_vertic
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
   std::string ltc_table_path;      // assets/ltc/ggx_ltc_64x64.csv (empty: the built-in path)
+  // Draw the scene's shadows (its features have `shadows`) with the methods that can
+  // (draws_shadows: mc shadowed; sh and sh-legendre by control variates, progressive like mc);
+  // false (the default): every method unshadowed, as before (the goldens and the unshadowed
+  // reference's tests). shadow_rays.h has the design.
+  bool shadows = false;
 };
 
 // One pixel of the GPU G-buffer as read back (for tests and debugging).
@@ -104,6 +109,12 @@ class GlDeferredRenderer {
   // "OpenGL <version> on <renderer>".
   const std::string& device_description() const;
 
+  // Whether render(method, ...) draws shadows: the option is on, the scene has `shadows`, and the
+  // method is sh, sh-legendre or mc (ltc and arvo stay unshadowed). With shadows, sh and
+  // sh-legendre are progressive: the image is the running mean of the frames' control-variate
+  // estimates (set_monte_carlo_samples_per_frame and set_monte_carlo_first_frame apply to them).
+  bool draws_shadows(ShadingMethod method) const;
+
   // Renders `frames` frames (>= 1) with the method; the image is the last one's, for mc the mean
   // of the `frames` progressive frames (the same random numbers on every call). The
   // order is used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and
@@ -142,6 +153,8 @@ class GlDeferredRenderer {
     int material_index = 0;
   };
   unsigned lighting_program(ShadingMethod method, int order, double& compile_seconds);
+  // plan_, without shadows for a method that does not draw them.
+  RenderPlan method_plan(ShadingMethod method) const;
   void draw_gbuffer();
   // monte_carlo_frame: the mc frame index (the other methods ignore it).
   void draw_lighting(unsigned program, int monte_carlo_frame = 0);
@@ -177,6 +190,11 @@ class GlDeferredRenderer {
   int emission_order_ = 1;
   unsigned emission_profile_buffer_ = 0;
   std::map<int, std::pair<unsigned, int>> triple_product_buffers_;
+  // Shadows (plan_ has shadows): the occluders' BVH (shaders/lighting_shadows.glsl, bindings 6, 7).
+  unsigned shadow_bvh_buffers_[2] = {0, 0};
+  int shadow_bvh_node_count_ = 0;
+  float shadow_ray_epsilon_ = 0.0f;
+  int shadow_ray_max_steps_ = 0;  // of the render in progress
   int current_order_ = 0;        // the order of the render in progress
   std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
   int brdf_sh_order_ = 0;

@@ -79,6 +79,12 @@ TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) 
     EXPECT_FALSE(contains(preprocessed.output, "emission_weighted_basis_integrals"));
     EXPECT_FALSE(contains(preprocessed.output, "medium_light_transmittance"));
     EXPECT_FALSE(contains(preprocessed.output, "medium_extinction"));
+    // No shadow rays: neither the BVH traversal nor the estimator's visibility (mc's estimator is
+    // compiled in with its unshadowed integrand).
+    EXPECT_FALSE(contains(preprocessed.output, "shclip_trace_visibility"));
+    EXPECT_FALSE(contains(preprocessed.output, "shclip_mc_segment_visibility"));
+    EXPECT_FALSE(contains(preprocessed.output, "shclip_bvh_nodes"));
+    EXPECT_FALSE(plan.has_pass(RenderPass::visibility));
     // ... and no ray-march pass runs.
     EXPECT_FALSE(plan.has_pass(RenderPass::ray_march));
     for (const char* absent : {"emitters", "portals", "participating media", "shadows"})
@@ -87,13 +93,15 @@ TEST(LightingShaderVariant, TheDiffuseQuadSceneCompilesOnlyThePolygonLightCode) 
 }
 
 TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
-  // Today the code of the portals and shadows is an #error naming each (lighting.frag), as is that
-  // of emitters for methods other than sh: the variant that asks for it stops there.
+  // Today the code of the portals is an #error naming it (lighting.frag), as is that of emitters
+  // for methods other than sh and of shadows for ltc and arvo: the variant that asks for it stops
+  // there.
   for (SceneFeature feature : {SceneFeature::emitters, SceneFeature::portals, SceneFeature::shadows}) {
     SCOPED_TRACE(scene_feature_name(feature));
     const RenderPlan plan = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, feature});
-    // Emitters are drawn by the sh methods only: another method reaches the #error.
-    const ShadingMethod method = feature == SceneFeature::emitters ? ShadingMethod::ltc : ShadingMethod::sh;
+    // Emitters are drawn by the sh methods only, shadows by the sh methods and mc: another method
+    // reaches the #error.
+    const ShadingMethod method = feature == SceneFeature::portals ? ShadingMethod::sh : ShadingMethod::ltc;
     const Preprocessed preprocessed = preprocess(lighting_shader_source(method, 3, kBrdfShDefines, plan));
     EXPECT_NE(preprocessed.exit_code, 0);
     EXPECT_TRUE(contains(preprocessed.output, std::string(scene_feature_define(feature)) + ": ")) << preprocessed.output;
@@ -108,6 +116,29 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     const Preprocessed preprocessed = preprocess(source);
     ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
     EXPECT_TRUE(contains(preprocessed.output, "emission_weighted_basis_integrals(light, point"));
+  }
+  // Shadows with sh, sh-legendre and mc: the BVH traversal and the estimator's shadow rays, with
+  // the control variate's residual (integrand 2) for the sh methods and shadowed samples
+  // (integrand 1) for mc; ltc and arvo stop at the #error.
+  const RenderPlan shadows = make_render_plan(SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::shadows});
+  EXPECT_TRUE(shadows.has_pass(RenderPass::visibility));
+  for (ShadingMethod method : kMethods) {
+    SCOPED_TRACE(shading_method_name(method));
+    const Preprocessed preprocessed = preprocess(lighting_shader_source(method, 3, kBrdfShDefines, shadows));
+    if (method == ShadingMethod::ltc || method == ShadingMethod::arvo) {
+      EXPECT_NE(preprocessed.exit_code, 0);
+      EXPECT_TRUE(contains(preprocessed.output, "SHCLIP_FEATURE_SHADOWS: ")) << preprocessed.output;
+      continue;
+    }
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "shclip_trace_visibility(origin, direction"));
+    EXPECT_TRUE(contains(preprocessed.output, "shclip_mc_segment_visibility(origin, direction"));
+    EXPECT_TRUE(contains(preprocessed.output, "return visibility - 1.0;") == (method != ShadingMethod::mc));
+    EXPECT_TRUE(contains(preprocessed.output, "return visibility;") == (method == ShadingMethod::mc));
+    // The sh methods add the residual to the SH integral and keep a running mean.
+    if (method != ShadingMethod::mc)
+      EXPECT_TRUE(contains(preprocessed.output, "brdf_integral + monte_carlo_light_estimate(light, point)"));
+    EXPECT_TRUE(contains(preprocessed.output, "texelFetch(mc_previous_mean, pixel, 0)"));
   }
   // The medium: each light's contribution attenuated from its centre (every method), and the
   // ray-march pass's shader, which preprocesses at the order asked for.

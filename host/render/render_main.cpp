@@ -30,14 +30,15 @@ namespace {
 constexpr const char* kUsage =
     "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
     "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
-    "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--threads N] [--quiet]\n"
+    "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--shadows on|off] [--threads N]\n"
+    "                     [--quiet]\n"
     "       shclip-render --features SCENE.gltf\n";
 
 constexpr const char* kHelp =
     "\n"
-    "Renders an unshadowed glTF scene lit by polygon lights (assets/scenes/*.gltf) with a deferred\n"
-    "renderer: a G-buffer pass rasterises the meshes and the emitters, a lighting pass integrates\n"
-    "every light over each pixel's hemisphere.\n"
+    "Renders a glTF scene lit by polygon lights (assets/scenes/*.gltf) with a deferred renderer: a\n"
+    "G-buffer pass rasterises the meshes and the emitters, a lighting pass integrates every light over\n"
+    "each pixel's hemisphere (shadowed only where --shadows says so).\n"
     "\n"
     "  --method M        sh (default): the light projected onto SH by zonal harmonic factorisation\n"
     "                    (Belcour et al. 2018) times the GGX BRDF's SH table; sh-legendre: the same\n"
@@ -56,10 +57,16 @@ constexpr const char* kHelp =
     "                    any device: lavapipe without a GPU; the same shaders as SPIR-V)\n"
     "  --out FILE        .exr: linear RGB radiance (float); .png: ACES-tone-mapped sRGB (for diff:\n"
     "                    the heat map, display-referred)\n"
-    "  --frames K        frames to render and time (default 5; mc: 64, its image is the mean of the\n"
-    "                    K progressive frames); the median time is printed\n"
+    "  --frames K        frames to render and time (default 5; mc and shadowed sh: 64, the image is\n"
+    "                    the mean of the K progressive frames); the median time is printed\n"
     "  --samples S       mc: estimator iterations (one light + one BRDF sample each) per pixel, per\n"
-    "                    light, per frame (default 1)\n"
+    "                    light, per frame (default 1); also sh and sh-legendre with shadows\n"
+    "  --shadows on|off  on (default): a scene whose occluders can shadow a lit receiver is drawn with\n"
+    "                    shadows by mc (shadowed samples) and by sh and sh-legendre (control\n"
+    "                    variates: the SH integral plus a Monte Carlo estimate of the occluded part,\n"
+    "                    progressive like mc: the mean of --frames frames, default 64), OpenGL only;\n"
+    "                    ltc, arvo, reference and Vulkan draw it unshadowed (with a warning); off:\n"
+    "                    every method unshadowed\n"
     "  --reference FILE  a reference EXR of the same size (e.g. from --method reference): prints\n"
     "                    RMSE, relative RMSE and the max error over pixels and channels\n"
     "  --diff-of METHOD  the method the diff renders (default sh)\n"
@@ -108,6 +115,7 @@ struct Arguments {
   std::string scene, out, reference, method = "sh", diff_of = "sh", backend = "gl", size = "320x180";
   int order = 8, frames = 0, samples = 1, threads = 2;  // frames 0: the method's default (5; mc 64)
   bool quiet = false;
+  bool shadows = true;
   std::vector<shclip::host::RoughnessRange> error_roughness_ranges;
 };
 
@@ -130,7 +138,7 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     }
     if (flag != "--method" && flag != "--order" && flag != "--size" && flag != "--backend" && flag != "--out" &&
         flag != "--reference" && flag != "--frames" && flag != "--samples" && flag != "--diff-of" &&
-        flag != "--threads" && flag != "--error-roughness-range")
+        flag != "--threads" && flag != "--error-roughness-range" && flag != "--shadows")
       return "unknown option '" + flag + "'";
     if (i + 1 >= argc) return flag + " needs a value";
     const std::string value = argv[++i];
@@ -140,6 +148,10 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     else if (flag == "--out") arguments.out = value;
     else if (flag == "--reference") arguments.reference = value;
     else if (flag == "--diff-of") arguments.diff_of = value;
+    else if (flag == "--shadows") {
+      if (value != "on" && value != "off") return "bad --shadows '" + value + "' (on or off)";
+      arguments.shadows = value == "on";
+    }
     else if (flag == "--error-roughness-range") {
       try {
         arguments.error_roughness_ranges.push_back(shclip::host::parse_roughness_range(value));
@@ -172,8 +184,7 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
   if (!known) return "unknown method '" + arguments.method + "' (sh, sh-legendre, ltc, arvo, mc, reference, diff)";
   if (!shclip::host::parse_shading_method(arguments.diff_of))
     return "unknown --diff-of method '" + arguments.diff_of + "' (sh, sh-legendre, ltc, arvo, mc)";
-  const std::string rendered = arguments.method == "diff" ? arguments.diff_of : arguments.method;
-  if (arguments.frames == 0) arguments.frames = rendered == "mc" ? 64 : 5;
+  // frames 0 (not given) is resolved with the scene (main): 64 for mc and shadowed sh, else 5.
   if (arguments.method == "diff" && arguments.reference.empty()) return "--method diff needs --reference FILE.exr";
   if (!arguments.error_roughness_ranges.empty() && arguments.reference.empty())
     return "--error-roughness-range needs --reference FILE.exr";
@@ -278,9 +289,17 @@ int main(int argc, char** argv) {
     const LoadedScene loaded = load_gltf_scene(arguments.scene);
     for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     const Scene& scene = loaded.scene;
-    if (derive_scene_features(scene).has(SceneFeature::shadows))
+    const std::string rendered = arguments.method == "diff" ? arguments.diff_of : arguments.method;
+    const std::optional<ShadingMethod> rendered_method = parse_shading_method(rendered);
+    // Shadows: drawn by OpenGL's mc, sh and sh-legendre (GlDeferredRenderer::draws_shadows).
+    const bool scene_has_shadows = derive_scene_features(scene).has(SceneFeature::shadows);
+    const bool shadowed = scene_has_shadows && arguments.shadows && arguments.backend == "gl" && rendered_method &&
+                          (*rendered_method == ShadingMethod::mc || *rendered_method == ShadingMethod::sh ||
+                           *rendered_method == ShadingMethod::sh_legendre);
+    if (scene_has_shadows && !shadowed)
       std::fprintf(stderr, "warning: %s: an occluder can shadow a lit receiver; this renderer draws the scene "
                            "unshadowed (host/features/render_plan.h)\n", arguments.scene.c_str());
+    if (arguments.frames == 0) arguments.frames = rendered == "mc" || shadowed ? 64 : 5;
     std::printf("%s: %zu triangles, %zu materials, %zu lights; %d x %d\n", arguments.scene.c_str(),
                 scene.triangle_count(), scene.materials.size(), scene.lights.size(), size.width, size.height);
     std::optional<RgbImage> reference;
@@ -315,10 +334,15 @@ int main(int argc, char** argv) {
       const auto render = [&](auto& renderer, const char* cpu_wait, const char* gpu_timer) {
         std::printf("device: %s\n", renderer.device_description().c_str());
         std::fflush(stdout);
-        if (method == ShadingMethod::mc) renderer.set_monte_carlo_samples_per_frame(arguments.samples);
+        if (method == ShadingMethod::mc || shadowed) renderer.set_monte_carlo_samples_per_frame(arguments.samples);
         const GlRenderResult result = renderer.render(method, arguments.order, arguments.frames);
         print_render_figures(result, method, arguments.order, arguments.frames, arguments.samples,
                              renderer.device_description(), cpu_wait, gpu_timer);
+        if (shadowed)
+          std::printf("shadows: drawn (%s), %d sample(s) per pixel per light per frame, the image the mean of the "
+                      "%d frames\n",
+                      method == ShadingMethod::mc ? "shadowed samples" : "control variates: SH integral + occluded residual",
+                      arguments.samples, arguments.frames);
         if (!arguments.error_roughness_ranges.empty()) gbuffer = renderer.render_gbuffer();
         return result.radiance;
       };
@@ -326,7 +350,9 @@ int main(int argc, char** argv) {
         VulkanDeferredRenderer renderer(scene, size.width, size.height);
         image = render(renderer, "fence", "Vulkan timestamps");
       } else {
-        GlDeferredRenderer renderer(scene, size.width, size.height);
+        GlDeferredRendererOptions options;
+        options.shadows = arguments.shadows;
+        GlDeferredRenderer renderer(scene, size.width, size.height, options);
         image = render(renderer, "glFinish", "GL timer queries");
       }
     }

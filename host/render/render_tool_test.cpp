@@ -288,6 +288,31 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   EXPECT_NE(shadowed.err.find("draws the scene unshadowed"), std::string::npos) << shadowed.err;
 }
 
+// Shadows (on by default): room_spheres (a shadowing scene) is drawn shadowed by sh and mc (and
+// sh-legendre: the same code path, GlDeferredRenderer::draws_shadows in
+// gl_deferred_renderer_shadow_test; left out here for its compile time) with no "unshadowed"
+// warning, and says so; ltc, --shadows off and the Vulkan backend keep the warning; a bad
+// --shadows value is a usage error.
+TEST_F(RenderTool, ShadowedMethodsPrintNoUnshadowedWarning) {
+  const std::string scene = "'" + kScene + "' --size 8x4 --quiet --order 2 --frames 2 ";
+  for (const char* method : {"sh", "mc"}) {
+    const ToolRun drawn = run(scene + "--method " + method + " --out '" + path("shadowed.exr") + "'");
+    EXPECT_EQ(drawn.exit_code, 0) << method << ": " << drawn.err;
+    EXPECT_EQ(drawn.err.find("unshadowed"), std::string::npos) << method << ": " << drawn.err;
+    EXPECT_NE(drawn.out.find("shadows: drawn"), std::string::npos) << method << ": " << drawn.out;
+  }
+  for (const std::string arguments : {std::string("--method ltc"), std::string("--method mc --shadows off"),
+                                      std::string("--method ltc --backend vulkan")}) {
+    const ToolRun unshadowed = run(scene + arguments + " --out '" + path("unshadowed.exr") + "'");
+    EXPECT_EQ(unshadowed.exit_code, 0) << arguments << ": " << unshadowed.err;
+    EXPECT_NE(unshadowed.err.find("draws the scene unshadowed"), std::string::npos) << arguments << ": " << unshadowed.err;
+    EXPECT_EQ(unshadowed.out.find("shadows: drawn"), std::string::npos) << arguments << ": " << unshadowed.out;
+  }
+  const ToolRun bad = run(scene + "--method sh --shadows maybe --out '" + path("x.exr") + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bad --shadows 'maybe' (on or off)"), std::string::npos) << bad.err;
+}
+
 // The fog scene (a medium, issue 7 step C): its features, an sh-legendre render and the reference
 // from the command line, close to each other (the GL renderer's error against the reference is
 // gl_deferred_renderer_medium_test's); ltc, arvo, mc and the Vulkan backend reject it.

@@ -103,8 +103,9 @@ def main():
     for method, order in methods:
         reference_exr = references[reference_brdf(method)][0]
         base = f"{prefix}_{method}" + (f"_order{order}" if order else "")
+        # --shadows off: the exact reference is unshadowed, so are the renders compared with it.
         common = ["--order", str(order or 1), "--size", arguments.size, "--backend", "gl",
-                  "--reference", reference_exr]
+                  "--reference", reference_exr, "--shadows", "off"]
         # mc's image is the mean of its frames: it gets --mc-frames of them (1 sample each).
         frames = arguments.mc_frames if method == "mc" else arguments.frames
         code, out, err = run([render, arguments.scene, "--method", method, "--frames", str(frames),

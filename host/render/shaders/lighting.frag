@@ -36,10 +36,16 @@
 //                                  light's vertex mean (the transmittance at the polygon centre);
 //                                  the eye ray's attenuation and in-scattering are the ray-march
 //                                  pass's (shaders/ray_march.frag)
-//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_SHADOWS (and EMITTERS for the other methods, MEDIUM
-//                                  under Vulkan): not implemented yet (issue 7): each stops the
-//                                  compile with an #error naming it (the renderers reject such
-//                                  scenes earlier)
+//   SHCLIP_FEATURE_SHADOWS         shadows (OpenGL; sh, sh-legendre, mc): shadow rays against the
+//                                  scene's BVH (shaders/lighting_shadows.glsl). mc multiplies each
+//                                  sample by its visibility; the sh methods add to each light's SH
+//                                  integral the Monte Carlo estimate of its occluded residual (the
+//                                  control variate, Belcour et al. 2018, Eq. 17), and become
+//                                  progressive like mc (the running mean over frames)
+//   SHCLIP_FEATURE_PORTALS, SHCLIP_FEATURE_SHADOWS for ltc, arvo or under Vulkan (and EMITTERS for
+//                                  the other methods, MEDIUM under Vulkan): not implemented yet
+//                                  (issue 7): each stops the compile with an #error naming it (the
+//                                  renderers reject such scenes, or drop shadows, earlier)
 //
 // Written for software drivers (llvmpipe): the light loop runs to a uniform bound with a
 // straight-line body (no return, break or continue inside loops), the vertex loop to the light's
@@ -57,11 +63,24 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #define SHCLIP_SMALL_POLYGON_LOOP_BUDGET render_small_polygon_loop_budget
 #endif
 
+// The methods whose image is the running mean over frames: mc, and the sh methods with shadows
+// (their residual is a Monte Carlo estimate).
+#if defined(SHCLIP_RENDER_METHOD_MC) || (defined(SHCLIP_RENDER_METHOD_SH) && defined(SHCLIP_FEATURE_SHADOWS))
+#define SHCLIP_RENDER_PROGRESSIVE
+#endif
+#if defined(SHCLIP_RENDER_PROGRESSIVE) && defined(SHCLIP_FEATURE_SHADOWS) && !defined(SHCLIP_RENDER_VULKAN)
+#include "lighting_shadows.glsl"  // before the estimator: its integrand and the shadow rays
+#endif
+
 #if defined(SHCLIP_RENDER_METHOD_SH)
 #include "shclip/shclip.glsl"
 #include "shclip/ggx_brdf.glsl"
 #define SHCLIP_BRDF_SH_TABLE_BINDING 0
 #include "shclip/brdf_sh_table.glsl"
+#if defined(SHCLIP_FEATURE_SHADOWS)
+#define SHCLIP_MC_MAX_LIGHT_VERTICES 8
+#include "shaders/monte_carlo_lighting.glsl"  // the occluded residual's estimator
+#endif
 #elif defined(SHCLIP_RENDER_METHOD_LTC)
 #include "shclip/ltc.glsl"
 #include "shclip/solid_angle.glsl"
@@ -84,8 +103,8 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
 #error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
 #endif
-#if defined(SHCLIP_FEATURE_SHADOWS)
-#error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass (issue 7)"
+#if defined(SHCLIP_FEATURE_SHADOWS) && (!defined(SHCLIP_RENDER_PROGRESSIVE) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass but for the sh, sh-legendre and mc methods under OpenGL (issue 7)"
 #endif
 
 // One light, std430 (160 bytes; GlDeferredRenderer packs the same layout).
@@ -166,8 +185,8 @@ layout(std430, binding = 3) readonly buffer TripleProducts {
 uniform int triple_product_count;
 #endif
 
-#if defined(SHCLIP_RENDER_METHOD_MC) && !defined(SHCLIP_RENDER_VULKAN)
-// The mc method's own resources (GlDeferredRenderer::draw_lighting sets them); under Vulkan the
+#if defined(SHCLIP_RENDER_PROGRESSIVE) && !defined(SHCLIP_RENDER_VULKAN)
+// The progressive methods' resources (GlDeferredRenderer::draw_lighting sets them); under Vulkan the
 // three ints are in RenderLightingParameters and the sampler is at binding 8 (above).
 uniform int mc_frame_index;        // k: this frame's index in the progressive sequence, from 0
 uniform int mc_first_frame;        // the seed's frame is mc_first_frame + k (independent runs)
@@ -197,11 +216,12 @@ struct SurfacePoint {
   float phong_exponent;
 };
 
-#if defined(SHCLIP_RENDER_METHOD_MC)
+#if defined(SHCLIP_RENDER_PROGRESSIVE)
 // One frame's Monte Carlo estimate of the outgoing radiance towards the viewer from one light
-// (unshadowed): the mean of mc_samples_per_frame MIS iterations. Every (pixel, frame, light) gets
-// its own seed, so frames are independent and their running mean converges to the reference.
-vec3 light_contribution(int light, SurfacePoint point) {
+// (unshadowed; with shadows, SHCLIP_MC_INTEGRAND's integrand): the mean of mc_samples_per_frame MIS
+// iterations. Every (pixel, frame, light) gets its own seed, so frames are independent and their
+// running mean converges to the reference.
+vec3 monte_carlo_light_estimate(int light, SurfacePoint point) {
   vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES];
   int count = min(render_lights[light].vertex_count, SHCLIP_MC_MAX_LIGHT_VERTICES);
   for (int k = 0; k < count; ++k) vertices[k] = render_lights[light].vertices[k].xyz;
@@ -213,6 +233,12 @@ vec3 light_contribution(int light, SurfacePoint point) {
   return shclip_mc_estimate_polygon_light(point.position, point.frame.normal, camera_position - point.position,
                                           material, vertices, count, render_lights[light].radiance.rgb,
                                           render_lights[light].two_sided != 0, seed, mc_samples_per_frame);
+}
+#endif
+
+#if defined(SHCLIP_RENDER_METHOD_MC)
+vec3 light_contribution(int light, SurfacePoint point) {
+  return monte_carlo_light_estimate(light, point);
 }
 #else
 // The light's polygon seen from the point, in the shading frame (directions, any scale).
@@ -273,7 +299,12 @@ vec3 light_contribution(int light, SurfacePoint point) {
                                               SHCLIP_MAX_ORDER);
 #endif
   vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
+#if defined(SHCLIP_FEATURE_SHADOWS)
+  // The control variate (Eq. 17): the unoccluded SH integral plus the occluded residual's estimate.
+  return above_horizon * facing * radiance * brdf_integral + monte_carlo_light_estimate(light, point);
+#else
   return above_horizon * facing * radiance * brdf_integral;
+#endif
 #elif defined(SHCLIP_RENDER_METHOD_LTC)
   vec2 uv = shclip_ltc_table_uv(point.roughness, point.frame.cos_theta_view);
   ShclipLtcCoefficients coefficients = shclip_ltc_coefficients_from_texels(
@@ -327,7 +358,7 @@ void main() {
     for (int light = 0; light < light_count; ++light) radiance += light_contribution(light, point);
 #endif
 #endif
-#if defined(SHCLIP_RENDER_METHOD_MC)
+#if defined(SHCLIP_RENDER_PROGRESSIVE)
     // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background
     // pixels skip it and so stay exact.
     if (mc_frame_index > 0) {

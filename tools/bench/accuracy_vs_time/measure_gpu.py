@@ -172,6 +172,8 @@ def run_renderer(binary, scene, method, order, size, frames, out_exr, reference=
                "--out", out_exr]
     if order is not None:
         command[4:4] = ["--order", str(order)]
+    # The references are unshadowed (host/reference): so are the renders compared with them.
+    command += ["--shadows", "off"]
     if reference:
         command += ["--reference", reference]
         for text in roughness_ranges:
