@@ -75,9 +75,8 @@ if(SHCLIP_BUILD_TESTS)
     # other tests beside it on 2 cores frames took longer than that and keys were missed.
     set_tests_properties(demo_real_input PROPERTIES LABELS demo TIMEOUT 300 RESOURCE_LOCK xvfb_display RUN_SERIAL ON)
     # The same keys and click in the Vulkan window (--backend vulkan: a Vulkan surface on Xvfb,
-    # lavapipe). 256 x 144, not the script's 256 x 128: the Vulkan renderer's arvo does not finish
-    # a frame at a height of 128 on lavapipe (shclip-render --backend vulkan --method arvo --size
-    # 256x128 and 320x128 ran past 40 s; 256x144 and 160x90 take 1 s; host/demo/README.md).
+    # lavapipe), at 256 x 144. M switches to arvo, whose pipeline takes ~70 s to compile on lavapipe
+    # with a cold shader cache (host/demo/README.md); the script holds Escape until the exit.
     add_test(NAME demo_real_input_vulkan
              COMMAND ${SHCLIP_XVFB_RUN} -a ${CMAKE_CURRENT_SOURCE_DIR}/real_input_test.sh $<TARGET_FILE:shclip-demo>
                      ${PROJECT_SOURCE_DIR}/assets/scenes/room_spheres.gltf --backend vulkan --size 256x144)
