@@ -236,6 +236,21 @@ TEST(GlDeferredRendererShadows, ShadowRayStepBoundsAndRejections) {
     EXPECT_NE(std::string(error.what()).find("shadows and medium: not implemented yet"), std::string::npos)
         << error.what();
   }
+  // Likewise with a portal (the residual has no environment): a window where the light is.
+  Scene windowed = board_scene();
+  PolygonPortal portal;
+  portal.name = "window";
+  portal.vertices = windowed.lights.front().vertices;
+  portal.front_normal = windowed.lights.front().front_normal;
+  portal.environment_path = "sky.exr";  // never read: the plan is rejected first
+  windowed.portals.push_back(portal);
+  try {
+    GlDeferredRenderer renderer(windowed, 8, 4, options);
+    ADD_FAILURE() << "shadows with a portal accepted";
+  } catch (const NotImplementedYet& error) {
+    EXPECT_NE(std::string(error.what()).find("shadows and portals: not implemented yet"), std::string::npos)
+        << error.what();
+  }
 }
 
 // With the same random numbers, the control variates' residual (cv - sh, sh from a renderer without
