@@ -42,6 +42,8 @@ TEST(SceneFeatures, AssetScenes) {
   EXPECT_EQ(features_of("fog_quad.gltf"), "polygon-lights\nmedium\ndiffuse\n");
   // diffuse_quad's floor under a skylight portal onto the sky (SHCLIP_portal), no light.
   EXPECT_EQ(features_of("portal_window.gltf"), "portals\ndiffuse\n");
+  // diffuse_quad's light with a band-limited emission profile (SHCLIP_polygon_light.emission).
+  EXPECT_EQ(features_of("emitter_panel.gltf"), "emitters\ndiffuse\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

@@ -1,11 +1,12 @@
 // Band-limited emitters on the OpenGL deferred renderer's sh methods against the CPU reference
-// (host/reference integrates the profile by quadrature): assets/scenes/diffuse_quad.gltf seen
-// from below the light's plane (so the light's front is in view), its light given a forward
-// emission profile. Without an OpenGL context every test FAILS with the EGL error.
+// (host/reference integrates the profile by quadrature): assets/scenes/emitter_panel.gltf,
+// diffuse_quad's light with a forward emission profile, seen from below the light's plane (so the
+// light's front is in view). Without an OpenGL context every test FAILS with the EGL error.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/mat4x4.hpp>
@@ -21,14 +22,10 @@ namespace {
 
 constexpr int kWidth = kTestWidth, kHeight = kTestHeight;
 
-// The diffuse quad scene with the camera 0.8 m up looking along -z (the light, 1.5 m up, faces
-// down: its front is seen), the light's profile `profile` (empty: uniform).
-Scene emitter_scene(const std::vector<double>& profile) {
-  Scene scene = load_test_scene("diffuse_quad.gltf");
-  glm::dmat4 camera_to_world(1.0);
-  camera_to_world[3] = glm::dvec4(0.0, 0.8, 3.5, 1.0);
-  scene.camera = make_perspective_camera("low camera", camera_to_world, 0.9, 0.05, 0.0);
-  scene.lights.at(0).emission_profile = profile;
+// The emitter asset scene; `profile`, when given, replaces its light's profile (empty: uniform).
+Scene emitter_scene(std::optional<std::vector<double>> profile = std::nullopt) {
+  Scene scene = load_test_scene("emitter_panel.gltf");
+  if (profile) scene.lights.at(0).emission_profile = *profile;
   return scene;
 }
 
@@ -66,8 +63,8 @@ Comparison compare(const RgbImage& image, const GpuGBuffer& gpu, const Reference
 // truncation at the order), not more: the product with the emission is exact. And the profile
 // changes the image by far more than that error.
 TEST(GlDeferredRendererEmitters, ShMatchesTheReferenceAsWellAsForAUniformLight) {
-  const std::vector<double> profile = {0.6, 0.9, 0.5};  // >= 0 for cos theta in [0, 1]
-  const Scene uniform = emitter_scene({}), emitter = emitter_scene(profile);
+  const Scene uniform = emitter_scene(std::vector<double>{}), emitter = emitter_scene();
+  EXPECT_EQ(emitter.lights.at(0).emission_profile, (std::vector<double>{0.6, 0.9, 0.5}));
   EXPECT_TRUE(derive_scene_features(emitter).has(SceneFeature::emitters));
   std::string error;
   GpuGBuffer gpu;
@@ -101,7 +98,7 @@ TEST(GlDeferredRendererEmitters, ShMatchesTheReferenceAsWellAsForAUniformLight) 
 TEST(GlDeferredRendererEmitters, OtherMethodsRejectEmittersAsNotImplementedYet) {
   std::string error;
   const std::unique_ptr<GlDeferredRenderer> renderer =
-      make_test_renderer<GlDeferredRenderer>(emitter_scene({1.0, 0.5}), error);
+      make_test_renderer<GlDeferredRenderer>(emitter_scene(), error);
   ASSERT_NE(renderer, nullptr) << error;
   for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo, ShadingMethod::mc}) {
     try {

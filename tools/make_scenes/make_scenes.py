@@ -20,6 +20,9 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
   fog_quad.gltf        diffuse_quad's quad light and floor filled with a homogeneous
                        Henyey-Greenstein fog (SHCLIP_medium: extinction 0.15 / m, albedo 0.8, g = 0.5),
                        the camera looking past the light (features: polygon-lights, medium, diffuse).
+  emitter_panel.gltf   diffuse_quad's light as a band-limited emitter (SHCLIP_polygon_light.emission:
+                       Legendre coefficients 0.6, 0.9, 0.5 of cos theta, mostly forward), seen from
+                       0.8 m up (features: emitters, diffuse).
   portal_window.gltf   diffuse_quad's floor lit only by the sky (assets/environments/sky.exr) through
                        a 1.2 m x 1.2 m skylight portal 1.5 m up, facing down (SHCLIP_portal; features:
                        portals, diffuse).
@@ -268,12 +271,16 @@ class GltfWriter:
             node["scale"] = rounded([scale_factor] * 3)
         self.add_node(node)
 
-    def add_light(self, name, vertices, radiance, translation, rotation=None, two_sided=False):
-        """A light node; vertices in the node's frame, counter-clockwise seen from the front."""
+    def add_light(self, name, vertices, radiance, translation, rotation=None, two_sided=False, emission=None):
+        """A light node; vertices in the node's frame, counter-clockwise seen from the front;
+        `emission`: the Legendre coefficients of a band-limited emission profile (None: uniform)."""
         assert 3 <= len(vertices) <= 8
         light = {"vertices": [rounded(v) for v in vertices], "radiance": rounded(radiance)}
         if two_sided:
             light["twoSided"] = True
+        if emission is not None:
+            assert not two_sided  # a profile is defined about the front normal
+            light["emission"] = {"zonal": rounded(emission)}
         node = {"name": name, "translation": rounded(translation)}
         if rotation is not None:
             node["rotation"] = rotation
@@ -400,15 +407,16 @@ def glossy_plane():
     return writer.text()
 
 
-def quad_light_over_matte_floor():
-    """A 1 m x 1 m quad light 1.5 m over an 8 m x 8 m matte floor (no camera yet)."""
+def quad_light_over_matte_floor(emission=None):
+    """A 1 m x 1 m quad light 1.5 m over an 8 m x 8 m matte floor (no camera yet); `emission`: the
+    light's emission profile (add_light)."""
     writer = GltfWriter()
     writer.add_geometry("plane", quad_mesh([-4.0, 0.0, 4.0], [8.0, 0.0, 0.0], [0.0, 0.0, -8.0]))
     writer.add_mesh_node("diffuse_plane", "plane", writer.add_material("matte", (0.7, 0.7, 0.7), 0.0, 1.0))
     # Facing down: counter-clockwise seen from below.
     quad = [[-0.5, 0.0, -0.5], [0.5, 0.0, -0.5], [0.5, 0.0, 0.5], [-0.5, 0.0, 0.5]]
     assert newell_normal(quad)[1] < 0
-    writer.add_light("quad_light", quad, [5.0, 5.0, 5.0], translation=[0.0, 1.5, 0.0])
+    writer.add_light("quad_light", quad, [5.0, 5.0, 5.0], translation=[0.0, 1.5, 0.0], emission=emission)
     return writer
 
 
@@ -425,6 +433,15 @@ def fog_quad():
     writer.gltf["extensions"] = {"SHCLIP_medium": {"extinction": 0.15, "albedo": [0.8, 0.8, 0.8],
                                                    "phase": {"type": "henyey-greenstein", "g": 0.5}}}
     writer.add_camera([0.0, 1.0, 3.5], [0.0, 0.8, 0.0], 50.0)
+    return writer.text()
+
+
+def emitter_panel():
+    """diffuse_quad's light given a band-limited emission profile 0.6 + 0.9 P1 + 0.5 P2 of cos theta
+    about its normal (2.0 straight down, 0.35 at grazing: mostly forward), seen from 0.8 m up so
+    that the panel's emitting face is in view."""
+    writer = quad_light_over_matte_floor(emission=[0.6, 0.9, 0.5])
+    writer.add_camera([0.0, 0.8, 3.5], [0.0, 0.8, 0.0], math.degrees(0.9))
     return writer.text()
 
 
@@ -448,6 +465,7 @@ SCENES = {
     "diffuse_quad.gltf": diffuse_quad,
     "fog_quad.gltf": fog_quad,
     "portal_window.gltf": portal_window,
+    "emitter_panel.gltf": emitter_panel,
 }
 
 

@@ -7,6 +7,12 @@ glTF rewritten without the effect's extension, in a temporary file), each with s
 ORDER, SIZE and FRAMES, the shader cache disabled as in the sweep. The ratio with / without is
 what the effect costs per frame; the scene without it runs the plan without the effect's code and
 pass (host/features: no ray-march pass, no medium code without a medium).
+
+Shadows are a render option, not an extension (`shclip-render --shadows on|off`): a scene with
+the `shadows` feature stays in the sweep (which renders it with `--shadows off`, as its references
+are unshadowed) and is also measured here, with `--shadows on` (the control variates: the SH
+integral plus the occluded residual's Monte Carlo estimate, traced against the scene's BVH in the
+lighting shader) against `--shadows off` (the plan without the visibility code).
 """
 
 import json
@@ -58,8 +64,25 @@ def strip_portals(document):
     return stripped
 
 
-# The effects measured here: feature name -> how to remove it from a scene.
-EFFECTS = {"medium": strip_medium, "portals": strip_portals}
+def strip_emission(document):
+    """The glTF document without its lights' emission profiles (SHCLIP_polygon_light.emission):
+    the lights stay, with uniform emission."""
+    stripped = dict(document)
+    nodes = []
+    for node in document.get("nodes", []):
+        light = node.get("extensions", {}).get("SHCLIP_polygon_light")
+        if light is not None and "emission" in light:
+            light = {key: value for key, value in light.items() if key != "emission"}
+            node = dict(node, extensions=dict(node["extensions"], SHCLIP_polygon_light=light))
+        nodes.append(node)
+    stripped["nodes"] = nodes
+    return stripped
+
+
+# The effects measured here that a scene carries in its glTF: feature name -> how to remove it.
+EFFECTS = {"medium": strip_medium, "portals": strip_portals, "emitters": strip_emission}
+# The effects that are a render option: measured with the option on and off, the scene unchanged.
+OPTION_EFFECTS = {"shadows"}
 
 
 def scene_features(renderer, scene):
@@ -85,6 +108,7 @@ def split_scenes(renderer, scenes):
             effects += [(scene, name) for name in present]
         else:
             plain.append(scene)
+            effects += [(scene, name) for name in sorted(OPTION_EFFECTS) if name in features]
     return plain, effects
 
 
@@ -101,14 +125,17 @@ def measure(renderer, scene_effects, work_dir, budget_s=None):
             row["with"] = row["without"] = measure_gpu.skipped(scene, METHOD, ORDER, SIZE, FRAMES)
             rows.append(row)
             continue
-        with open(scene, encoding="utf-8") as f:
-            document = json.load(f)
-        stripped = os.path.join(work_dir, f"without_{effect}_" + os.path.basename(scene))
-        with open(stripped, "w", encoding="utf-8") as f:
-            json.dump(EFFECTS[effect](document), f)
+        if effect in OPTION_EFFECTS:
+            stripped, shadows = scene, True  # the same file, the option off for "without"
+        else:
+            with open(scene, encoding="utf-8") as f:
+                document = json.load(f)
+            stripped, shadows = os.path.join(work_dir, f"without_{effect}_" + os.path.basename(scene)), False
+            with open(stripped, "w", encoding="utf-8") as f:
+                json.dump(EFFECTS[effect](document), f)
         say(f"effects: {os.path.basename(scene)} with and without {effect}")
         row["with"] = measure_gpu.run_renderer(renderer, scene, METHOD, ORDER, SIZE, FRAMES,
-                                               os.path.join(work_dir, "effect_with.exr"))
+                                               os.path.join(work_dir, "effect_with.exr"), shadows=shadows)
         row["without"] = measure_gpu.run_renderer(renderer, stripped, METHOD, ORDER, SIZE, FRAMES,
                                                   os.path.join(work_dir, "effect_without.exr"))
         spent += row["with"].get("wall_s", 0) + row["without"].get("wall_s", 0)

@@ -165,15 +165,17 @@ def run_reference(binary, scene, size, brdf, out_exr, timeout_s=900):
 
 
 def run_renderer(binary, scene, method, order, size, frames, out_exr, reference=None, timeout_s=600,
-                 roughness_ranges=()):
+                 roughness_ranges=(), shadows=False):
     """One renderer call (shader cache disabled): a dict with the command, ok, reason and the
-    parsed numbers; roughness_ranges (with a reference) adds the error per range."""
+    parsed numbers; roughness_ranges (with a reference) adds the error per range; shadows: render
+    with `--shadows on` (the effects section; never with a reference, which is unshadowed)."""
+    assert not (shadows and reference)
     command = [binary, scene, "--method", method, "--size", size, "--backend", "gl", "--frames", str(frames),
                "--out", out_exr]
     if order is not None:
         command[4:4] = ["--order", str(order)]
     # The references are unshadowed (host/reference): so are the renders compared with them.
-    command += ["--shadows", "off"]
+    command += ["--shadows", "on" if shadows else "off"]
     if reference:
         command += ["--reference", reference]
         for text in roughness_ranges:

@@ -6,7 +6,8 @@ Called by tools/bench/run (see tools/bench/README.md); the steps, each announced
      shclip-accuracy-table, shclip-render and shclip-render-reference (a renderer that does not
      build only makes section 2 "not measured");
   2. CPU: shclip-bench-cpu (time per integral) and shclip-accuracy-table (error per order);
-  3. GPU: the scenes with an effect (fog) with and without it (measure_effects.py), then
+  3. GPU: the scenes with an effect (fog, portals, emitters; shadows by --shadows on/off) with and
+     without it (measure_effects.py), then
      shclip-render per plain scene, method and order (measure_gpu.py);
   4. report.py: CSV, PNG and OUT/accuracy-vs-time.md from the raw files saved in
      OUT/accuracy-vs-time/raw/ (so the report can be regenerated without measuring again).

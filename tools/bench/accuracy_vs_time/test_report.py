@@ -254,8 +254,9 @@ class FakeRenderer(unittest.TestCase):
         self.assertIn("not reached up to order 5", answer["to_ltc_error"])
 
 
-# A renderer for the effects section: --features reads the scene's extensions; a scene with the
-# medium renders in 40 ms a frame, without it in 10 ms.
+# A renderer for the effects section: --features reads the scene's extensions (and a made-up
+# top-level "occluder" field for shadows); a scene with the medium renders in 40 ms a frame,
+# without it in 10 ms; --shadows on adds 15 ms.
 FAKE_EFFECT_RENDERER = r"""#!/usr/bin/env python3
 import json, os, sys
 args = sys.argv[1:]
@@ -264,6 +265,8 @@ if args[0] == "--features":
     print("polygon-lights")
     if "SHCLIP_medium" in document.get("extensions", {}):
         print("medium")
+    if document.get("occluder"):
+        print("shadows")
     print("diffuse")
     sys.exit(0)
 value = lambda flag: args[args.index(flag) + 1] if flag in args else None
@@ -271,6 +274,8 @@ if os.environ.get("MESA_SHADER_CACHE_DISABLE") != "true":
     sys.exit(4)
 document = json.load(open(args[0]))
 ms = 40.0 if "SHCLIP_medium" in document.get("extensions", {}) else 10.0
+if value("--shadows") == "on":
+    ms += 15.0
 open(value("--out"), "w").write("fake exr")
 print(f"frame_ms_median={ms} frame_ms_min={ms} frame_ms_max={ms} compile_s=0.1 device=Fake GL 4.5 (test)")
 """
@@ -287,6 +292,33 @@ class Effects(unittest.TestCase):
         self.assertEqual(stripped["nodes"], [{"name": "floor", "mesh": 0}, {"name": "skylight"},
                                              {"name": "both", "extensions": {"OTHER": {"x": 1}}}])
         self.assertIn("SHCLIP_portal", document["nodes"][1]["extensions"])  # the input is left as it was
+
+    def test_strip_emission_keeps_the_lights_with_uniform_emission(self):
+        light = {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "radiance": [1, 1, 1], "emission": {"zonal": [1, 1]}}
+        document = {"nodes": [{"name": "floor", "mesh": 0},
+                              {"name": "panel", "extensions": {"SHCLIP_polygon_light": light, "OTHER": {}}}]}
+        stripped = measure_effects.strip_emission(document)
+        self.assertEqual(stripped["nodes"][0], {"name": "floor", "mesh": 0})
+        self.assertEqual(stripped["nodes"][1]["extensions"]["SHCLIP_polygon_light"],
+                         {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "radiance": [1, 1, 1]})
+        self.assertEqual(stripped["nodes"][1]["extensions"]["OTHER"], {})
+        self.assertIn("emission", light)  # the input is left as it was
+
+    def test_a_shadowing_scene_stays_in_the_sweep_and_is_timed_with_shadows_on_and_off(self):
+        with tempfile.TemporaryDirectory() as work:
+            binary = os.path.join(work, "shclip-render")
+            write_executable(binary, FAKE_EFFECT_RENDERER)
+            room = os.path.join(work, "room.gltf")
+            with open(room, "w", encoding="utf-8") as f:
+                json.dump(dict(FAKE_SCENE, occluder=True), f)
+            sweep, scene_effects = measure_effects.split_scenes(binary, [room])
+            self.assertEqual(sweep, [room])
+            self.assertEqual(scene_effects, [(room, "shadows")])
+            row = measure_effects.measure(binary, scene_effects, work)["rows"][0]
+            self.assertEqual((row["with"]["frame_ms_median"], row["without"]["frame_ms_median"]), (25.0, 10.0))
+            self.assertIn("--shadows on", row["with"]["command"])
+            self.assertIn("--shadows off", row["without"]["command"])
+            self.assertEqual(row["ratio"], 2.5)
 
     def test_effect_scenes_leave_the_sweep_and_are_timed_with_and_without(self):
         with tempfile.TemporaryDirectory() as work:
