@@ -1,13 +1,19 @@
 # shclip_host_brdf_sh: the BRDF's SH coefficient table of the `sh` method (assets/brdf_sh/), its
 # loader and bilinear lookup; tools/generate_brdf_sh_table writes the table through it.
-shclip_add_host_library(shclip_host_brdf_sh brdf_sh_table.cpp)
+# material_order.h: the SH order per material from an error budget, by the table
+# assets/brdf_sh/material_order_errors.csv (tools/bench's shclip-bench-material-order-table).
+shclip_add_host_library(shclip_host_brdf_sh brdf_sh_table.cpp material_order.cpp)
 add_library(shclip::host_brdf_sh ALIAS shclip_host_brdf_sh)
 target_link_libraries(shclip_host_brdf_sh PUBLIC shclip)
+target_compile_definitions(shclip_host_brdf_sh PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets")
 
-shclip_add_host_unit_tests(shclip_host_brdf_sh brdf_sh_table_test)
+shclip_add_host_unit_tests(shclip_host_brdf_sh brdf_sh_table_test material_order_test)
 if(TARGET brdf_sh_table_test)
   target_compile_definitions(brdf_sh_table_test PRIVATE
     SHCLIP_BRDF_SH_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/brdf_sh/ggx_sh_table.bin")
+endif()
+if(TARGET material_order_test)
+  target_compile_definitions(material_order_test PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets")
 endif()
 
 # glsl/shclip/brdf_sh_table.glsl compiled as C++ (the shim of tests/glsl) against the C++ lookup;

@@ -44,6 +44,8 @@ TEST(SceneFeatures, AssetScenes) {
   EXPECT_EQ(features_of("portal_window.gltf"), "portals\ndiffuse\n");
   // diffuse_quad's light with a band-limited emission profile (SHCLIP_polygon_light.emission).
   EXPECT_EQ(features_of("emitter_panel.gltf"), "emitters\ndiffuse\n");
+  // diffuse_quad with a board between the light and the floor.
+  EXPECT_EQ(features_of("shadow_board.gltf"), "polygon-lights\nshadows\ndiffuse\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

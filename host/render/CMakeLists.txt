@@ -44,7 +44,7 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/ray_march.frag kRen
 
 shclip_add_host_library(shclip_host_render
   shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp portal_render_data.cpp
-  lighting_shader_variant.cpp gl_deferred_renderer.cpp
+  lighting_shader_variant.cpp gl_deferred_renderer.cpp scene_material_orders.cpp
   error_heat_map.cpp roughness_range.cpp shadow_rays.cpp
   ${render_shader_sources})
 add_library(shclip::host_render ALIAS shclip_host_render)
@@ -71,7 +71,7 @@ if(SHCLIP_BUILD_TESTS)
   include(GoogleTest)
   foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test
                     gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test gl_deferred_renderer_portal_test
-                    render_tool_test gl_deferred_renderer_shadow_test)
+                    render_tool_test gl_deferred_renderer_shadow_test gl_deferred_renderer_material_orders_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")

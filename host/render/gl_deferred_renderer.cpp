@@ -76,12 +76,34 @@ double GlRenderResult::median_wall_milliseconds() const {
   return median(values);
 }
 
+namespace {
+// GlDeferredRendererOptions::material_orders: one order in 1..maximum_order per material, and a
+// scene the per-material variant draws (polygon lights only).
+void check_material_orders(const Scene& scene, const std::vector<int>& orders, int maximum_order) {
+  if (orders.empty()) return;
+  if (orders.size() != scene.materials.size())
+    throw InvalidInput("material orders: " + std::to_string(orders.size()) + " given for " +
+                       std::to_string(scene.materials.size()) + " materials");
+  for (std::size_t k = 0; k < orders.size(); ++k)
+    if (orders[k] < 1 || orders[k] > maximum_order)
+      throw InvalidInput("material orders: order " + std::to_string(orders[k]) + " for material " + std::to_string(k) +
+                         " ('" + scene.materials[k].name + "'), outside 1.." + std::to_string(maximum_order));
+  const bool emitters = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                    [](const PolygonLight& light) { return !light.emission_profile.empty(); });
+  if (emitters || !scene.portals.empty())
+    throw NotImplementedYet(std::string("per-material SH orders in a scene with ") +
+                            (emitters ? "emitters" : "portals") +
+                            ": not implemented yet in the OpenGL deferred renderer (give one order)");
+}
+}  // namespace
+
 GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height,
                                        const GlDeferredRendererOptions& options)
     : scene_(scene), width_(width), height_(height) {
   if (width <= 0 || height <= 0)
     throw InvalidInput("render size " + std::to_string(width) + " x " + std::to_string(height) +
                        " (both must be positive)");
+  check_material_orders(scene, options.material_orders, kMaximumShOrder);
   // The effects the scene calls for: the lighting shader's feature #defines; an effect not drawn
   // yet is an error before any GL work (host/features/render_plan.h).
   // The OpenGL renderer also draws band-limited emitters (with the sh methods).
@@ -166,6 +188,13 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, light_buffer_);
   gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed_lights.size() * sizeof(PackedRenderLight)),
                 packed_lights.data(), GL_STATIC_DRAW);
+  if (!options.material_orders.empty()) {
+    gl.GenBuffers(1, &material_order_buffer_);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, material_order_buffer_);
+    const std::vector<std::int32_t> orders(options.material_orders.begin(), options.material_orders.end());
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(orders.size() * sizeof(std::int32_t)),
+                  orders.data(), GL_STATIC_DRAW);
+  }
   if (plan_.features.has(SceneFeature::emitters)) {
     // lighting.frag's std430 EmissionProfile: the front normal (vec4), then 16 Legendre
     // coefficients (a uniform light: 1, 0, ...).
@@ -311,6 +340,7 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   if (light_buffer_) gl.DeleteBuffers(1, &light_buffer_);
   if (brdf_sh_buffer_) gl.DeleteBuffers(1, &brdf_sh_buffer_);
   if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
+  if (material_order_buffer_) gl.DeleteBuffers(1, &material_order_buffer_);
   if (shadow_bvh_buffers_[0]) gl.DeleteBuffers(2, shadow_bvh_buffers_);
   for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
   if (portal_buffer_) gl.DeleteBuffers(1, &portal_buffer_);
@@ -348,7 +378,8 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
                                brdf_sh_defines_ +
                                    gpu::driver_defines(context_->description(),
                                                        static_cast<int>(scene_.lights.size() + scene_.portals.size())),
-                               method_plan(method), emission_order_)}},
+                               method_plan(method), emission_order_,
+                               material_order_buffer_ != 0 && shading_method_uses_order(method))}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +
@@ -568,6 +599,7 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
+  if (material_order_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, material_order_buffer_);
   if (const auto found = triple_product_buffers_.find(current_order_); found != triple_product_buffers_.end()) {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);

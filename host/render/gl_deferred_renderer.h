@@ -71,6 +71,12 @@ struct GlDeferredRendererOptions {
   // false (the default): every method unshadowed, as before (the goldens and the unshadowed
   // reference's tests). shadow_rays.h has the design.
   bool shadows = false;
+  // Per-material SH orders of the sh methods (host/brdf_sh/material_order.h picks them from an
+  // error budget; shclip-render --order auto): one per scene material, each in 1..16, a surface of
+  // material k integrated at min(material_orders[k], the render's order). Empty (the default):
+  // every surface at the render's order. Polygon lights only: a scene with emitters or portals
+  // and material orders is rejected (NotImplementedYet); ltc, arvo and mc ignore them.
+  std::vector<int> material_orders;
 };
 
 // One pixel of the GPU G-buffer as read back (for tests and debugging).
@@ -206,6 +212,9 @@ class GlDeferredRenderer {
   int current_order_ = 0;        // the order of the render in progress
   std::string brdf_sh_defines_;  // brdf_sh_table.glsl's grid macros, from the loaded table
   int brdf_sh_order_ = 0;
+  // GlDeferredRendererOptions::material_orders (lighting.frag's MaterialShOrders, binding 8); 0
+  // when every surface takes the render's order.
+  unsigned material_order_buffer_ = 0;
 };
 
 }  // namespace shclip::host

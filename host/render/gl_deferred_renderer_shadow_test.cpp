@@ -47,20 +47,10 @@ constexpr int kWidth = 48, kHeight = 27;
 constexpr std::size_t kPixels = static_cast<std::size_t>(kWidth) * kHeight;
 constexpr int kOrder = 4;
 
-// diffuse_quad.gltf (a 1 m^2 light 1.5 m above a matte floor) with a 0.5 m square board at
-// 0.75 m, facing up, material 0: its shadow and penumbra cover the floor's middle.
-Scene board_scene() {
-  Scene scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf").scene;
-  TriangleMesh board;
-  board.name = "board";
-  const float y = 0.75f, half = 0.25f;
-  board.positions = {{-half, y, -half}, {half, y, -half}, {half, y, half}, {-half, y, half}};
-  board.normals.assign(4, glm::vec3(0.0f, 1.0f, 0.0f));
-  board.triangles = {glm::uvec3(3, 2, 1), glm::uvec3(3, 1, 0)};  // counter-clockwise seen from above
-  board.material_index = 0;
-  scene.meshes.push_back(board);
-  return scene;
-}
+// assets/scenes/shadow_board.gltf: diffuse_quad (a 1 m^2 light 1.5 m above a matte floor) with a
+// 0.5 m square board at 0.75 m, facing up, of the floor's material: its shadow and penumbra cover
+// the floor's middle.
+Scene board_scene() { return load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/shadow_board.gltf").scene; }
 
 // A renderer with shadows and one without of the same scene; `error` says why they could not be made.
 struct Renderers {

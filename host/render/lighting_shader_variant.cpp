@@ -11,7 +11,7 @@ extern const char kRenderRayMarchFragmentSource[];
 namespace shclip::host {
 
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                    const RenderPlan& plan, int emission_order) {
+                                    const RenderPlan& plan, int emission_order, bool material_orders) {
   // Emitters and portals: the integrand is a product with an order-M vector (lighting.frag).
   const bool emitters = plan.features.has(SceneFeature::emitters) || plan.features.has(SceneFeature::portals);
   std::string defines;
@@ -24,7 +24,7 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
                                 std::to_string(emission_order) + "\n"
                           : std::string()) +
                 (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
-                brdf_sh_defines;
+                (material_orders ? "#define SHCLIP_RENDER_MATERIAL_ORDERS\n" : "") + brdf_sh_defines;
       break;
     case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
     case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
@@ -34,9 +34,10 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
 }
 
 std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                   const RenderPlan& plan, int emission_order) {
-  return gpu::insert_after_version(gpu::kRenderLightingFragmentSource,
-                                   lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order));
+                                   const RenderPlan& plan, int emission_order, bool material_orders) {
+  return gpu::insert_after_version(
+      gpu::kRenderLightingFragmentSource,
+      lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order, material_orders));
 }
 
 std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines) {

@@ -23,13 +23,14 @@
 #include "roughness_range.h"
 #include "shading_method.h"
 #include "shclip/errors.h"
+#include "scene_material_orders.h"
 #include "vulkan_deferred_renderer.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: shclip-render SCENE.gltf --out FILE.exr|FILE.png [--method sh|sh-legendre|ltc|arvo|mc|reference|diff]\n"
-    "                     [--order N] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
+    "                     [--order N|auto] [--error-budget E] [--size WxH] [--backend gl|vulkan] [--frames K] [--samples S] [--reference FILE.exr]\n"
     "                     [--diff-of METHOD] [--error-roughness-range LO:HI ...] [--shadows on|off] [--threads N]\n"
     "                     [--quiet]\n"
     "       shclip-render --features SCENE.gltf\n";
@@ -52,6 +53,11 @@ constexpr const char* kHelp =
     "                    (see --diff-of; needs --reference)\n"
     "  --order N         SH order, 1 to 16 (default 8; orders above 8 compile slowly on llvmpipe);\n"
     "                    accepted and ignored by ltc, arvo, mc and reference\n"
+    "  --order auto      sh, sh-legendre (OpenGL, polygon lights): an order per material, the lowest\n"
+    "                    whose estimated error meets --error-budget (host/brdf_sh/material_order.h:\n"
+    "                    the table assets/brdf_sh/material_order_errors.csv of the bench tool), up to\n"
+    "                    16; one line per material on stdout; the shader is compiled at the largest\n"
+    "  --error-budget E  with --order auto: the relative error budget per material (default 0.05)\n"
     "  --size WxH        image size (default 320x180)\n"
     "  --backend B       gl (default: OpenGL 4.5 through headless EGL) or vulkan (Vulkan 1.1, offscreen,\n"
     "                    any device: lavapipe without a GPU; the same shaders as SPIR-V)\n"
@@ -114,6 +120,9 @@ int print_scene_features(int argc, char** argv) {
 struct Arguments {
   std::string scene, out, reference, method = "sh", diff_of = "sh", backend = "gl", size = "320x180";
   int order = 8, frames = 0, samples = 1, threads = 2;  // frames 0: the method's default (5; mc 64)
+  bool order_auto = false;  // --order auto: per-material orders from error_budget
+  double error_budget = shclip::host::kDefaultMaterialErrorBudget;
+  bool error_budget_given = false;
   bool quiet = false;
   bool shadows = true;
   std::vector<shclip::host::RoughnessRange> error_roughness_ranges;
@@ -138,7 +147,7 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     }
     if (flag != "--method" && flag != "--order" && flag != "--size" && flag != "--backend" && flag != "--out" &&
         flag != "--reference" && flag != "--frames" && flag != "--samples" && flag != "--diff-of" &&
-        flag != "--threads" && flag != "--error-roughness-range" && flag != "--shadows")
+        flag != "--threads" && flag != "--error-roughness-range" && flag != "--shadows" && flag != "--error-budget")
       return "unknown option '" + flag + "'";
     if (i + 1 >= argc) return flag + " needs a value";
     const std::string value = argv[++i];
@@ -148,6 +157,14 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
     else if (flag == "--out") arguments.out = value;
     else if (flag == "--reference") arguments.reference = value;
     else if (flag == "--diff-of") arguments.diff_of = value;
+    else if (flag == "--order" && value == "auto") arguments.order_auto = true;
+    else if (flag == "--error-budget") {
+      char* end = nullptr;
+      arguments.error_budget = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(arguments.error_budget > 0) || arguments.error_budget > 10)
+        return "bad --error-budget '" + value + "' (a number > 0 and <= 10: a relative error, 0.05 for 5%)";
+      arguments.error_budget_given = true;
+    }
     else if (flag == "--shadows") {
       if (value != "on" && value != "off") return "bad --shadows '" + value + "' (on or off)";
       arguments.shadows = value == "on";
@@ -168,13 +185,14 @@ std::string parse_arguments(int argc, char** argv, Arguments& arguments) {
                                                  : 256;
       if (value.empty() || *end != '\0' || number < smallest || number > largest)
         return "bad " + flag + " '" + value + "' (an integer " + std::to_string(smallest) + " to " +
-               std::to_string(largest) + ")";
+               std::to_string(largest) + (flag == "--order" ? ", or auto" : "") + ")";
       (flag == "--order"     ? arguments.order
        : flag == "--frames"  ? arguments.frames
        : flag == "--samples" ? arguments.samples
                              : arguments.threads) = static_cast<int>(number);
     }
   }
+  if (arguments.error_budget_given && !arguments.order_auto) return "--error-budget needs --order auto";
   if (arguments.scene.empty()) return "no scene given";
   if (arguments.out.empty()) return "--out is required";
   if (!ends_with(arguments.out, ".exr") && !ends_with(arguments.out, ".png"))
@@ -346,12 +364,26 @@ int main(int argc, char** argv) {
         if (!arguments.error_roughness_ranges.empty()) gbuffer = renderer.render_gbuffer();
         return result.radiance;
       };
+      std::vector<int> material_orders;
+      if (arguments.order_auto && shading_method_uses_order(method)) {
+        if (arguments.backend == "vulkan")
+          throw NotImplementedYet("per-material SH orders (--order auto): not implemented yet in the Vulkan deferred "
+                                  "renderer (give --order N)");
+        const SceneMaterialOrders chosen = choose_scene_material_orders(
+            scene, MaterialOrderTable::load_default(), arguments.error_budget, kMaximumShOrder);
+        std::printf("per-material SH orders for an error budget of %g (host/brdf_sh/material_order.h), the shader at "
+                    "order %d:\n%s",
+                    arguments.error_budget, chosen.maximum_order, describe_scene_material_orders(scene, chosen).c_str());
+        material_orders = chosen.orders;
+        arguments.order = chosen.maximum_order;
+      }
       if (arguments.backend == "vulkan") {
         VulkanDeferredRenderer renderer(scene, size.width, size.height);
         image = render(renderer, "fence", "Vulkan timestamps");
       } else {
         GlDeferredRendererOptions options;
         options.shadows = arguments.shadows;
+        options.material_orders = material_orders;
         GlDeferredRenderer renderer(scene, size.width, size.height, options);
         image = render(renderer, "glFinish", "GL timer queries");
       }

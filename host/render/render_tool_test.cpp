@@ -70,7 +70,7 @@ TEST_F(RenderTool, HelpDescribesEveryMethodAndOption) {
   EXPECT_EQ(run_result.exit_code, 0);
   for (const char* word : {"usage:", "sh-legendre", "ltc", "arvo", "reference", "diff", "--order", "--size",
                            "--backend", "--frames", "--reference", "--diff-of", "Phong", "mc", "--samples", "MIS",
-                           "--error-roughness-range", "error_roughness_range="})
+                           "--error-roughness-range", "error_roughness_range=", "--order auto", "--error-budget"})
     EXPECT_NE(run_result.out.find(word), std::string::npos) << word;
 }
 
@@ -374,6 +374,36 @@ TEST_F(RenderTool, RendersTheFogScene) {
   EXPECT_EQ(vulkan.exit_code, 1);
   EXPECT_NE(vulkan.err.find("medium: not implemented yet in the Vulkan deferred renderer"), std::string::npos) << vulkan.err;
   EXPECT_FALSE(fs::exists(path("x.exr")));
+}
+
+// --order auto: the per-material orders from the error budget, printed, and the shader compiled at
+// the largest (diffuse_quad: one matte material, order 3 at the default 5%); the usage errors.
+TEST_F(RenderTool, OrderAutoPicksAnOrderPerMaterialFromTheErrorBudget) {
+  const std::string quad = std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf";
+  const ToolRun automatic =
+      run("'" + quad + "' --method sh-legendre --order auto --size 16x9 --frames 1 --out '" + path("auto.exr") + "'");
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.err;
+  EXPECT_NE(automatic.out.find("per-material SH orders for an error budget of 0.05"), std::string::npos)
+      << automatic.out;
+  EXPECT_NE(automatic.out.find("material 'matte': roughness 1, order 3, estimated error"), std::string::npos)
+      << automatic.out;
+  EXPECT_NE(automatic.out.find("method sh-legendre, order 3:"), std::string::npos) << automatic.out;
+  const ToolRun loose = run("'" + quad + "' --method sh-legendre --order auto --error-budget 0.3 --size 16x9 --frames 1 --out '" +
+                            path("loose.exr") + "'");
+  ASSERT_EQ(loose.exit_code, 0) << loose.err;
+  EXPECT_NE(loose.out.find("for an error budget of 0.3"), std::string::npos) << loose.out;
+  EXPECT_EQ(loose.out.find("order 3, estimated error"), std::string::npos) << loose.out;  // fewer bands
+  // The usage errors (exit 2) and the backend that does not draw per-material orders (exit 1).
+  for (const char* arguments : {" --error-budget 0.1", " --order auto --error-budget 0", " --order auto --error-budget x",
+                                " --order automatic"}) {
+    const ToolRun bad = run("'" + quad + "' --out '" + path("bad.exr") + "'" + arguments);
+    EXPECT_EQ(bad.exit_code, 2) << arguments << ": " << bad.err;
+  }
+  const ToolRun vulkan =
+      run("'" + quad + "' --backend vulkan --order auto --size 16x9 --frames 1 --out '" + path("vk.exr") + "'");
+  EXPECT_EQ(vulkan.exit_code, 1);
+  EXPECT_NE(vulkan.err.find("per-material SH orders (--order auto): not implemented yet"), std::string::npos)
+      << vulkan.err;
 }
 
 }  // namespace

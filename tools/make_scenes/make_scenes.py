@@ -23,6 +23,8 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
   emitter_panel.gltf   diffuse_quad's light as a band-limited emitter (SHCLIP_polygon_light.emission:
                        Legendre coefficients 0.6, 0.9, 0.5 of cos theta, mostly forward), seen from
                        0.8 m up (features: emitters, diffuse).
+  shadow_board.gltf    diffuse_quad with a 0.5 m board 0.75 m up between light and floor (features:
+                       polygon-lights, shadows, diffuse).
   portal_window.gltf   diffuse_quad's floor lit only by the sky (assets/environments/sky.exr) through
                        a 1.2 m x 1.2 m skylight portal 1.5 m up, facing down (SHCLIP_portal; features:
                        portals, diffuse).
@@ -436,6 +438,16 @@ def fog_quad():
     return writer.text()
 
 
+def shadow_board():
+    """diffuse_quad with a 0.5 m square board 0.75 m up between the light and the floor, facing up,
+    of the floor's matte material: it shadows the floor's middle (penumbra and umbra)."""
+    writer = quad_light_over_matte_floor()
+    writer.add_geometry("board", quad_mesh([-0.25, 0.75, 0.25], [0.5, 0.0, 0.0], [0.0, 0.0, -0.5]))
+    writer.add_mesh_node("board", "board", 0)
+    writer.add_camera([0.0, 2.0, 4.0], [0.0, 0.0, 0.0], 45.0)
+    return writer.text()
+
+
 def emitter_panel():
     """diffuse_quad's light given a band-limited emission profile 0.6 + 0.9 P1 + 0.5 P2 of cos theta
     about its normal (2.0 straight down, 0.35 at grazing: mostly forward), seen from 0.8 m up so
@@ -466,6 +478,7 @@ SCENES = {
     "fog_quad.gltf": fog_quad,
     "portal_window.gltf": portal_window,
     "emitter_panel.gltf": emitter_panel,
+    "shadow_board.gltf": shadow_board,
 }
 
 

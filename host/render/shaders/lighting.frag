@@ -50,6 +50,13 @@
 //                                  integral the Monte Carlo estimate of its occluded residual (the
 //                                  control variate, Belcour et al. 2018, Eq. 17), and become
 //                                  progressive like mc (the running mean over frames)
+//   SHCLIP_RENDER_MATERIAL_ORDERS  per-material SH orders (OpenGL sh methods, polygon lights; the
+//                                  host rejects it with emitters or portals): a surface of material
+//                                  k is integrated at order min(material_sh_orders[k],
+//                                  SHCLIP_MAX_ORDER) (the projection and the BRDF table's sum), the
+//                                  orders chosen by the host from an error budget
+//                                  (host/brdf_sh/material_order.h); without it every surface at
+//                                  SHCLIP_MAX_ORDER
 //   SHCLIP_FEATURE_PORTALS for the other methods or under Vulkan, SHCLIP_FEATURE_SHADOWS for ltc,
 //                                  arvo or under Vulkan (and EMITTERS for the other methods, MEDIUM
 //                                  under Vulkan): not implemented yet (issue 7): each stops the
@@ -111,6 +118,10 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #endif
 #if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
 #error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
+#endif
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN) || \
+                                               defined(SHCLIP_FEATURE_EMITTERS) || defined(SHCLIP_FEATURE_PORTALS))
+#error "SHCLIP_RENDER_MATERIAL_ORDERS: per-material orders are implemented for the sh methods under OpenGL with polygon lights only"
 #endif
 #if defined(SHCLIP_FEATURE_SHADOWS) && (!defined(SHCLIP_RENDER_PROGRESSIVE) || defined(SHCLIP_RENDER_VULKAN))
 #error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass but for the sh, sh-legendre and mc methods under OpenGL (issue 7)"
@@ -218,8 +229,16 @@ float medium_light_transmittance(int light, vec3 position) {
 }
 #endif
 
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
+// The SH order of each scene material (GlDeferredRendererOptions::material_orders), 1..16.
+layout(std430, binding = 8) readonly buffer MaterialShOrders {
+  int material_sh_orders[];
+};
+#endif
+
 struct SurfacePoint {
   vec3 position;
+  int sh_order;  // the order of the sh methods' integral here (SHCLIP_RENDER_MATERIAL_ORDERS)
   ShclipShadingFrame frame;  // normal = z, view in the xz-plane (ggx_brdf.glsl)
   vec3 diffuse_albedo;
   float roughness;  // perceptual (glTF roughness); GGX alpha = roughness^2
@@ -297,7 +316,7 @@ vec3 light_contribution(int light, SurfacePoint point) {
   float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), two_sided);
   ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
   float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
-  shclip_project_polygon_onto_spherical_harmonics(visible, SHCLIP_MAX_ORDER, basis_integrals);
+  shclip_project_polygon_onto_spherical_harmonics(visible, point.sh_order, basis_integrals);
 #if defined(SHCLIP_FEATURE_EMITTERS)
   float emission_weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
   emission_weighted_basis_integrals(light, point, basis_integrals, emission_weighted);
@@ -307,7 +326,7 @@ vec3 light_contribution(int light, SurfacePoint point) {
   // (integral of A, of B, of C): the cosine-weighted GGX's F0-linear part, its constant part and
   // the Lambert lobe max(0, z) / pi.
   vec3 parts = shclip_brdf_sh_integrate_parts(basis_integrals, point.roughness, point.frame.cos_theta_view,
-                                              SHCLIP_MAX_ORDER);
+                                              point.sh_order);
 #endif
   vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
 #if defined(SHCLIP_FEATURE_SHADOWS)
@@ -365,6 +384,13 @@ void main() {
     point.roughness = diffuse_and_roughness.w;
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
+    point.sh_order = clamp(material_sh_orders[int(normal_and_material.w + 0.5)], 1, SHCLIP_MAX_ORDER);
+#elif defined(SHCLIP_MAX_ORDER)
+    point.sh_order = SHCLIP_MAX_ORDER;
+#else
+    point.sh_order = 0;  // (the methods without an order)
+#endif
 #if defined(SHCLIP_FEATURE_POLYGON_LIGHTS) || defined(SHCLIP_FEATURE_EMITTERS)
 #if defined(SHCLIP_FEATURE_MEDIUM)
     for (int light = 0; light < light_count; ++light)

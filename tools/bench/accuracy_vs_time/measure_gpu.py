@@ -165,17 +165,18 @@ def run_reference(binary, scene, size, brdf, out_exr, timeout_s=900):
 
 
 def run_renderer(binary, scene, method, order, size, frames, out_exr, reference=None, timeout_s=600,
-                 roughness_ranges=(), shadows=False):
+                 roughness_ranges=(), shadows=False, extra_arguments=(), keep_stdout=False):
     """One renderer call (shader cache disabled): a dict with the command, ok, reason and the
     parsed numbers; roughness_ranges (with a reference) adds the error per range; shadows: render
-    with `--shadows on` (the effects section; never with a reference, which is unshadowed)."""
+    with `--shadows on` (the effects section; never with a reference, which is unshadowed);
+    extra_arguments are appended; keep_stdout keeps the output in record["stdout"]."""
     assert not (shadows and reference)
     command = [binary, scene, "--method", method, "--size", size, "--backend", "gl", "--frames", str(frames),
                "--out", out_exr]
     if order is not None:
         command[4:4] = ["--order", str(order)]
     # The references are unshadowed (host/reference): so are the renders compared with them.
-    command += ["--shadows", "on" if shadows else "off"]
+    command += ["--shadows", "on" if shadows else "off"] + list(extra_arguments)
     if reference:
         command += ["--reference", reference]
         for text in roughness_ranges:
@@ -186,6 +187,8 @@ def run_renderer(binary, scene, method, order, size, frames, out_exr, reference=
     completed = run_command(command, record, timeout_s, SHADER_CACHE_ENVIRONMENT)
     if completed is None:
         return record
+    if keep_stdout:
+        record["stdout"] = completed.stdout
     try:
         record.update(parse_output(completed.stdout))
     except ValueError as error:

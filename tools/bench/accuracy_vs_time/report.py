@@ -377,15 +377,26 @@ def pareto_section(gpu, runs, charts, report_dir):
 TIME_LIMIT_S = 20 * 60
 
 
+def section_start(title, result, missing):
+    """(the section's first lines, whether it was measured): a "Not measured" line when not."""
+    lines = [title, ""]
+    if not result.get("measured"):
+        return lines + [f"Not measured: {result.get('reason', missing)}.", ""], False
+    return lines, True
+
+
 def effects_section(effects):
     """The effects a scene calls for: each effect scene's frame time with and without the effect."""
-    lines = ["## Effects: time per frame with and without (issue 7)", ""]
-    if not effects.get("measured"):
-        return lines + [f"Not measured: {effects.get('reason', 'no effect results')}.", ""]
-    lines += ["Each asset scene whose feature set (`shclip-render --features`) has an effect is left out of the "
-              "method sweep above and rendered here twice: as it is, and with the effect removed from the glTF "
-              "(the renderer then compiles and runs none of that effect's code or passes). Shader cache "
-              "disabled, as above.", "",
+    lines, measured = section_start("## Effects: time per frame with and without (issue 7)", effects,
+                                    "no effect results")
+    if not measured:
+        return lines
+    lines += ["Each asset scene whose feature set (`shclip-render --features`) has a medium, portals or "
+              "band-limited emitters is left out of the method sweep above and rendered here twice: as it is, and "
+              "with the effect removed from the glTF (the renderer then compiles and runs none of that effect's "
+              "code or passes). A scene with `shadows` stays in the sweep (unshadowed there) and is rendered here "
+              "with `--shadows on` (control variates, progressive) and `--shadows off`. Shader cache disabled, as "
+              "above.", "",
               "| scene | effect | method, order, size | with the effect (ms/frame) | without (ms/frame) | ratio |",
               "|---|---|---|---|---|---|"]
     for row in effects["rows"]:
@@ -396,6 +407,41 @@ def effects_section(effects):
                      f"{row['size']} | {cell(with_run)} | {cell(without_run)} | "
                      f"{fmt_ratio(row['ratio']) if row.get('ratio') else '-'} |")
     return lines + [""]
+
+
+def material_orders_section(material_orders, runs):
+    """sh with per-material orders from error budgets (--order auto) against sh at one order."""
+    lines, measured = section_start("## Per-material SH orders from an error budget (issue 7)", material_orders,
+                                    "no per-material results")
+    if not measured:
+        return lines
+    lines += ["`shclip-render --method sh --order auto --error-budget B`: every material at the lowest order whose "
+              "estimated error meets B (host/brdf_sh/material_order.h, from `assets/brdf_sh/"
+              "material_order_errors.csv`, the table `shclip-bench-material-order-table` writes), the shader "
+              "compiled at the largest of them; against the same exact reference as the sweep, and next to the "
+              "sweep's `sh` run at that largest order (the uniform alternative with the same bands for the most "
+              "demanding material), where the sweep measured it. Shader cache disabled, as above.", "",
+              "| scene, size | budget | orders per material | shader order | per-material (ms/frame) | RMSE | "
+              "sh at the shader order (ms/frame) | its RMSE | time ratio |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for row in material_orders["rows"]:
+        run = row.get("run", {})
+        orders = ", ".join(f"{m['material']} {m['order']}" + ("" if m["meets_budget"] else "*")
+                           for m in row.get("materials", []))
+        uniform = next((r for r in runs if r.get("ok") and r["scene"] == row["scene"] and r["size"] == row["size"]
+                        and r["method"] == "sh" and r["order"] == row.get("shader_order")), None)
+        if run.get("ok"):
+            ratio = run["frame_ms_median"] / uniform["frame_ms_median"] if uniform else None
+            lines.append(f"| {row['scene']}, {row['size']} | {row['budget']:g} | {orders or '-'} | "
+                         f"{row.get('shader_order') or '-'} | {fmt_ms(run.get('frame_ms_median'))} | "
+                         f"{fmt_err(run.get('rmse'))} | "
+                         f"{fmt_ms(uniform['frame_ms_median']) if uniform else 'not in the sweep'} | "
+                         f"{fmt_err(uniform.get('rmse')) if uniform else '-'} | {fmt_ratio(ratio)} |")
+        else:
+            lines.append(f"| {row['scene']}, {row['size']} | {row['budget']:g} | - | - | "
+                         f"not measured ({run.get('reason', '?')}) | - | - | - | - |")
+    return lines + ["", "`*`: no order up to 16 meets the budget for that material; it gets the order with the least "
+                        "estimated error.", ""]
 
 
 def duration_line(meta):
@@ -450,6 +496,7 @@ def main(argv=None):
     parser.add_argument("--gpu-json", help="measure_gpu.measure()'s result as JSON")
     parser.add_argument("--meta-json", help="the run's command, date, settings and machine")
     parser.add_argument("--effects-json", help="measure_effects.measure()'s result as JSON")
+    parser.add_argument("--material-orders-json", help="measure_material_orders.measure()'s result as JSON")
     parser.add_argument("--out-dir", required=True, help="writes OUT/accuracy-vs-time.md and OUT/accuracy-vs-time/")
     args = parser.parse_args(argv)
 
@@ -482,6 +529,9 @@ def main(argv=None):
     effects = {"measured": False, "reason": "no effect results"}
     if args.effects_json and os.path.isfile(args.effects_json):
         effects = load_json(args.effects_json)
+    material_orders = {"measured": False, "reason": "no per-material results"}
+    if args.material_orders_json and os.path.isfile(args.material_orders_json):
+        material_orders = load_json(args.material_orders_json)
     runs = analysis.with_ratios(analysis.borrow_errors(gpu.get("runs", []), settings.get("error_size", "320x180")))
     failed = [r for r in gpu.get("runs", []) if not r.get("ok")]
 
@@ -508,6 +558,13 @@ def main(argv=None):
                 "reason": r.get("with", {}).get("reason") or r.get("without", {}).get("reason")}
                for r in effects.get("rows", [])],
               ["scene", "effect", "order", "size", "with_ms", "without_ms", "ratio", "reason"])
+    write_csv(os.path.join(assets, "material_orders.csv"),
+              [{"scene": r["scene"], "size": r["size"], "budget": r["budget"], "shader_order": r.get("shader_order"),
+                "orders": " ".join(f"{m['material']}={m['order']}" for m in r.get("materials", [])),
+                "frame_ms_median": r.get("run", {}).get("frame_ms_median"), "rmse": r.get("run", {}).get("rmse"),
+                "reason": r.get("run", {}).get("reason")}
+               for r in material_orders.get("rows", [])],
+              ["scene", "size", "budget", "shader_order", "orders", "frame_ms_median", "rmse", "reason"])
     answer_rows = analysis.answers(runs, "sh") + analysis.answers(runs, "sh-legendre") if gpu.get("measured") else []
     write_csv(os.path.join(assets, "targets.csv"), answer_rows,
               ["scene", "size", "method", "ltc_ms", "ltc_rmse", "at_ltc_time", "to_ltc_error", "aim", "aim_detail"])
@@ -570,6 +627,7 @@ def main(argv=None):
     lines += gpu_section(gpu, runs + failed, settings)
     lines += pareto_section(gpu, runs, charts, report_dir)
     lines += effects_section(effects)
+    lines += material_orders_section(material_orders, runs)
     report = os.path.join(report_dir, REPORT_NAME + ".md")
     with open(report, "w", encoding="utf-8") as f:
         f.write("\n".join(lines).rstrip() + "\n")

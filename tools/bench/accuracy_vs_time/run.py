@@ -8,7 +8,8 @@ Called by tools/bench/run (see tools/bench/README.md); the steps, each announced
   2. CPU: shclip-bench-cpu (time per integral) and shclip-accuracy-table (error per order);
   3. GPU: the scenes with an effect (fog, portals, emitters; shadows by --shadows on/off) with and
      without it (measure_effects.py), then
-     shclip-render per plain scene, method and order (measure_gpu.py);
+     shclip-render per plain scene, method and order (measure_gpu.py), then sh with per-material
+     orders from error budgets against the same references (measure_material_orders.py);
   4. report.py: CSV, PNG and OUT/accuracy-vs-time.md from the raw files saved in
      OUT/accuracy-vs-time/raw/ (so the report can be regenerated without measuring again).
 """
@@ -29,6 +30,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import machine  # noqa: E402
 import measure_cpu  # noqa: E402
 import measure_effects  # noqa: E402
+import measure_material_orders  # noqa: E402
 import measure_gpu  # noqa: E402
 import report  # noqa: E402
 from progress import say  # noqa: E402
@@ -38,11 +40,11 @@ SUBSET_ORDERS = [1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 28, 32, 36, 40]
 FULL_SETTINGS = {"orders": SUBSET_ORDERS, "min_time": 0.1, "repetitions": 3, "polygons": 500,
                  "sh_orders": list(range(2, 9)), "full_size": "1280x720", "full_size_scene": "room_spheres.gltf",
                  "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": None,
-                 "total_budget_s": 1140}
+                 "total_budget_s": 1140, "material_order_budgets": [0.1, 0.05], "material_orders_budget_s": 180}
 QUICK_SETTINGS = {"orders": [2, 5, 10, 20], "min_time": 0.01, "repetitions": 2, "polygons": 10,
                   "sh_orders": [2, 5], "full_size": None, "full_size_scene": "room_spheres.gltf",
                   "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 150,
-                  "total_budget_s": None}
+                  "total_budget_s": None, "material_order_budgets": [], "material_orders_budget_s": 0}
 
 
 def gpu_time_budget(settings, elapsed_s):
@@ -204,6 +206,8 @@ def main():
         os.path.join(build_dir, "host", "reference", "shclip-render-reference")
     effects_json = os.path.join(raw, "effects.json")
     effects = {"measured": False, "reason": gpu_reason or "", "rows": []}
+    material_orders_json = os.path.join(raw, "material_orders.json")
+    material_orders = {"measured": False, "reason": gpu_reason or "", "rows": []}
     if gpu_reason is None:
         scenes = sorted(glob.glob(os.path.join(ROOT, "assets", "scenes", "*.gltf")))
         if settings["scenes"] != "all":
@@ -218,11 +222,21 @@ def main():
             say(f"GPU: {renderer} on {len(scenes)} scene(s)")
             meta["load_average_gpu_start"] = machine.load_average()
             gpu_budget = gpu_time_budget(settings, time.monotonic() - measuring_started)
+            if gpu_budget is not None and settings["material_order_budgets"]:
+                # What the per-material runs after the sweep may take comes out of the sweep's share.
+                gpu_budget = max(60.0, gpu_budget - settings["material_orders_budget_s"])
             if gpu_budget is not None:
                 say(f"GPU: {gpu_budget:.0f} s of renderer runs at most")
             gpu = measure_gpu.measure(renderer, reference_renderer, scenes, settings["sh_orders"],
                                       settings["full_size"], settings["full_size_scene"], settings["error_size"],
                                       settings["frames"], work, budget_s=gpu_budget)
+            # Per-material orders (--order auto) against the sweep's GGX references at the error size.
+            by_name = {os.path.basename(scene): scene for scene in scenes}
+            scene_references = {by_name[r["scene"]]: r["out"] for r in gpu.get("references", [])
+                                if r.get("ok") and r.get("brdf") == "ggx" and r["scene"] in by_name}
+            material_orders = measure_material_orders.measure(
+                renderer, scene_references, settings["material_order_budgets"], settings["error_size"],
+                settings["frames"], work, budget_s=settings["material_orders_budget_s"])
         finally:
             shutil.rmtree(work, ignore_errors=True)
     else:
@@ -233,6 +247,8 @@ def main():
         json.dump(gpu, f, indent=1)
     with open(effects_json, "w", encoding="utf-8") as f:
         json.dump(effects, f, indent=1)
+    with open(material_orders_json, "w", encoding="utf-8") as f:
+        json.dump(material_orders, f, indent=1)
 
     # 4. Report.
     meta["duration_s"] = time.monotonic() - started
@@ -241,7 +257,8 @@ def main():
     with open(meta_json, "w", encoding="utf-8") as f:
         json.dump(meta, f, indent=1)
     path = report.main(["--cpu-json", cpu_json, "--accuracy-table", accuracy_text, "--gpu-json", gpu_json,
-                        "--effects-json", effects_json, "--meta-json", meta_json, "--out-dir", out_dir])
+                        "--effects-json", effects_json, "--material-orders-json", material_orders_json,
+                        "--meta-json", meta_json, "--out-dir", out_dir])
     say(f"done in {time.monotonic() - started:.0f} s: {path}")
     return 0 if cpu_reason is None and accuracy_reason is None else 1
 

@@ -16,6 +16,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import analysis  # noqa: E402
 import measure_effects  # noqa: E402
+import measure_material_orders  # noqa: E402
 import measure_gpu  # noqa: E402
 import plot  # noqa: E402
 import report  # noqa: E402
@@ -279,6 +280,61 @@ if value("--shadows") == "on":
 open(value("--out"), "w").write("fake exr")
 print(f"frame_ms_median={ms} frame_ms_min={ms} frame_ms_max={ms} compile_s=0.1 device=Fake GL 4.5 (test)")
 """
+
+
+# A renderer for the per-material section: with --order auto it prints shclip-render's lines for
+# two materials (orders 3 and 7, the second over the budget at 0.01), 20 ms a frame and an error.
+FAKE_AUTO_RENDERER = r"""#!/usr/bin/env python3
+import sys
+args = sys.argv[1:]
+value = lambda flag: args[args.index(flag) + 1] if flag in args else None
+assert value("--order") == "auto" and value("--error-budget") is not None
+budget = float(value("--error-budget"))
+print(f"per-material SH orders for an error budget of {budget:g} (host/brdf_sh/material_order.h), the shader at order 7:")
+print("material 'matte': roughness 1, order 3, estimated error 0.049")
+print("material 'gold': roughness 0.3, order 7, estimated error 0.061" + (", over the budget (the order with the least estimated error)" if budget < 0.05 else ""))
+open(value("--out"), "w").write("fake exr")
+print("frame_ms_median=20.0 frame_ms_min=19.0 frame_ms_max=21.0 compile_s=0.1 device=Fake GL 4.5 (test)")
+if value("--reference"):
+    print("rmse=0.01 max_error=0.1 relative_rmse=0.02")
+"""
+
+
+class MaterialOrders(unittest.TestCase):
+    def test_parses_the_per_material_lines(self):
+        materials, shader = measure_material_orders.parse_material_orders(
+            "per-material SH orders for an error budget of 0.05 (x), the shader at order 10:\n"
+            "material 'floor': roughness 0.7, order 7, estimated error 0.028\n"
+            "material 'a, b': roughness 0.1, order 9, estimated error 0.255, over the budget (the order ...)\n")
+        self.assertEqual(shader, 10)
+        self.assertEqual(materials, [
+            {"material": "floor", "roughness": 0.7, "order": 7, "estimated_error": 0.028, "meets_budget": True},
+            {"material": "a, b", "roughness": 0.1, "order": 9, "estimated_error": 0.255, "meets_budget": False}])
+
+    def test_runs_each_budget_and_reports_against_the_uniform_order(self):
+        with tempfile.TemporaryDirectory() as work:
+            binary = os.path.join(work, "shclip-render")
+            write_executable(binary, FAKE_AUTO_RENDERER)
+            scene, reference = os.path.join(work, "room.gltf"), os.path.join(work, "ref.exr")
+            result = measure_material_orders.measure(binary, {scene: reference}, [0.1, 0.01], "32x18", 1, work)
+            self.assertTrue(result["measured"], result["reason"])
+            self.assertEqual([r["budget"] for r in result["rows"]], [0.1, 0.01])
+            self.assertEqual(result["rows"][0]["shader_order"], 7)
+            self.assertIn("--order auto", result["rows"][0]["run"]["command"])
+            self.assertIn("--error-budget 0.01", result["rows"][1]["run"]["command"])
+            self.assertNotIn("stdout", result["rows"][0]["run"])
+            uniform = {"scene": "room.gltf", "size": "32x18", "method": "sh", "order": 7, "ok": True,
+                       "frame_ms_median": 40.0, "rmse": 0.008}
+            lines = report.material_orders_section(result, [uniform])
+            text = "\n".join(lines)
+            self.assertIn("| room.gltf, 32x18 | 0.1 | matte 3, gold 7 | 7 | 20.0 | 1.00e-02 | 40.0 | 8.00e-03 | 0.50x |",
+                          text)
+            self.assertIn("| room.gltf, 32x18 | 0.01 | matte 3, gold 7* | 7 |", text)
+            # Without the uniform run: said so; without budgets (--quick): not measured.
+            self.assertIn("not in the sweep", "\n".join(report.material_orders_section(result, [])))
+            quick = measure_material_orders.measure(binary, {scene: reference}, [], "32x18", 1, work)
+            self.assertFalse(quick["measured"])
+            self.assertIn("Not measured: no error budget", "\n".join(report.material_orders_section(quick, [])))
 
 
 class Effects(unittest.TestCase):
