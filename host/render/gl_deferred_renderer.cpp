@@ -113,9 +113,10 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   const SceneFeatureSet scene_features = derive_scene_features(scene);
   drawn.add(SceneFeature::portals);  // with the sh methods (render), not in a medium
   if (options.shadows && scene_features.has(SceneFeature::shadows)) {
-    // Shadows with sh, sh-legendre and mc (draws_shadows); not yet combined with the other effects
-    // (the residual's integrand has no transmittance, emission profile or environment).
-    for (SceneFeature other : {SceneFeature::emitters, SceneFeature::medium, SceneFeature::portals})
+    // Shadows with sh, sh-legendre and mc (draws_shadows), band-limited emitters included (the
+    // estimator's samples carry the profile); not yet combined with a medium or portals (the
+    // residual's integrand has no transmittance along the eye ray, nor the environment).
+    for (SceneFeature other : {SceneFeature::medium, SceneFeature::portals})
       if (scene_features.has(other))
         throw NotImplementedYet(std::string("the scene calls for shadows and ") + scene_feature_name(other) +
                                 ": not implemented yet together in the OpenGL deferred renderer (render it "
@@ -387,7 +388,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lighting_programs_.emplace(key, program);
   if ((plan_.features.has(SceneFeature::emitters) || plan_.features.has(SceneFeature::portals)) &&
-      !triple_product_buffers_.count(order)) {
+      shading_method_uses_order(method) && !triple_product_buffers_.count(order)) {
     // The triple products G(k, i, j), k < order^2 (BRDF), i < (order + M - 1)^2 (polygon),
     // j < M^2 (emission or environment): lighting.frag's std430 TripleProduct (int, int, int, float).
     const std::vector<SphericalHarmonicTripleProduct> table =
@@ -600,8 +601,9 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
   if (material_order_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, material_order_buffer_);
+  // The emission profiles (the sh methods' SH product and the Monte Carlo estimator's samples).
+  if (emission_profile_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
   if (const auto found = triple_product_buffers_.find(current_order_); found != triple_product_buffers_.end()) {
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
     gl.Uniform1i(gl.GetUniformLocation(program, "triple_product_count"), found->second.second);
   }
@@ -645,10 +647,10 @@ RgbImage GlDeferredRenderer::read_radiance() {
 
 GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int frames) {
   check_render_request(method, order, frames, brdf_sh_order_);
-  if (plan_.features.has(SceneFeature::emitters) && !shading_method_uses_order(method))
+  if (plan_.features.has(SceneFeature::emitters) && !shading_method_uses_order(method) && method != ShadingMethod::mc)
     throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
-                            " method (band-limited emitters are drawn by sh and sh-legendre)");
+                            " method (band-limited emitters are drawn by sh, sh-legendre and mc)");
   if (plan_.features.has(SceneFeature::portals) && !shading_method_uses_order(method))
     throw NotImplementedYet(std::string("the scene calls for portals: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +

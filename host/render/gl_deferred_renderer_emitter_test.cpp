@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
@@ -95,12 +96,68 @@ TEST(GlDeferredRendererEmitters, ShMatchesTheReferenceAsWellAsForAUniformLight) 
   }
 }
 
+// mc draws band-limited emitters too: each light and BRDF sample carries the profile along its
+// direction (lighting.frag, render_emission_factor). 16 independent replicates of 64 samples per
+// pixel (16 frames of 4), their mean against the reference: per surface pixel and channel
+// z = (mean - exact) / standard error has mean z^2 near 15/13 = 1.15 when unbiased (Student's t,
+// 15 degrees of freedom; gl_deferred_renderer_mc_test's check), and far above against the uniform
+// light's reference (the profile ignored).
+TEST(GlDeferredRendererEmitters, MonteCarloWithTheProfileIsUnbiased) {
+  const Scene emitter = emitter_scene(), uniform = emitter_scene(std::vector<double>{});
+  std::string error;
+  GpuGBuffer gpu;
+  const std::unique_ptr<GlDeferredRenderer> renderer = make_test_renderer<GlDeferredRenderer>(emitter, error, &gpu);
+  ASSERT_NE(renderer, nullptr) << error;
+  const ReferenceRender reference = render_reference(emitter, kWidth, kHeight);
+  const ReferenceRender uniform_reference = render_reference(uniform, kWidth, kHeight);
+  constexpr int kReplicates = 16, kFrames = 16, kSamples = 4;
+  renderer->set_monte_carlo_samples_per_frame(kSamples);
+  std::vector<RgbImage> images;
+  for (int r = 0; r < kReplicates; ++r) {
+    renderer->set_monte_carlo_first_frame(r * kFrames);
+    images.push_back(renderer->render(ShadingMethod::mc, 1, kFrames).radiance);
+  }
+  double z_squared = 0, z_squared_uniform = 0, squared = 0, reference_squared = 0;
+  int values = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x);
+      if (reference.pixel_kind[pixel] == PixelKind::emitter && gpu.kind[pixel] == GpuPixelKind::emitter)
+        for (int c = 0; c < 3; ++c)  // emitter pixels: the profile towards the camera, exactly
+          EXPECT_NEAR(images.back().at(x, y, c), reference.radiance.at(x, y, c), 1e-5 * 10.0);
+      if (reference.pixel_kind[pixel] != PixelKind::surface || gpu.kind[pixel] != GpuPixelKind::surface) continue;
+      for (int c = 0; c < 3; ++c) {
+        double mean = 0, squares = 0;
+        for (const RgbImage& image : images) mean += image.at(x, y, c);
+        mean /= kReplicates;
+        for (const RgbImage& image : images) squares += (image.at(x, y, c) - mean) * (image.at(x, y, c) - mean);
+        const double variance_of_mean = squares / (kReplicates - 1) / kReplicates;
+        const double exact = reference.radiance.at(x, y, c);
+        squared += (mean - exact) * (mean - exact);
+        reference_squared += exact * exact;
+        if (!(variance_of_mean > 0)) continue;
+        z_squared += (mean - exact) * (mean - exact) / variance_of_mean;
+        const double wrong = uniform_reference.radiance.at(x, y, c);
+        z_squared_uniform += (mean - wrong) * (mean - wrong) / variance_of_mean;
+        ++values;
+      }
+    }
+  std::printf("mc on emitter_panel, mean of %d x %d samples: mean z^2 %.3f over %d values (against the uniform "
+              "light's reference %.1f); relative RMSE %.4f\n",
+              kReplicates, kFrames * kSamples, z_squared / values, values, z_squared_uniform / values,
+              std::sqrt(squared / reference_squared));
+  EXPECT_GT(values, 1500);
+  EXPECT_GT(z_squared / values, 0.85);
+  EXPECT_LT(z_squared / values, 1.5);
+  EXPECT_GT(z_squared_uniform / values, 20.0);
+}
+
 TEST(GlDeferredRendererEmitters, OtherMethodsRejectEmittersAsNotImplementedYet) {
   std::string error;
   const std::unique_ptr<GlDeferredRenderer> renderer =
       make_test_renderer<GlDeferredRenderer>(emitter_scene(), error);
   ASSERT_NE(renderer, nullptr) << error;
-  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo, ShadingMethod::mc}) {
+  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo}) {
     try {
       renderer->render(method, 2, 1);
       ADD_FAILURE() << shading_method_name(method) << " rendered an emitter scene";

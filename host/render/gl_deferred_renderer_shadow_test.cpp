@@ -126,10 +126,25 @@ TEST(GlDeferredRendererShadows, TheBoardSceneHasShadowsAndTheRendererDrawsThemFo
   EXPECT_NE(shadowed->render(ShadingMethod::sh, kOrder, 2).radiance.values, first.values);
 }
 
-TEST(GlDeferredRendererShadows, ControlVariatesAreUnbiasedAgainstShadowedMonteCarloAndReduceTheNoise) {
-  const Scene scene = board_scene();
+// The board scene's light with the band-limited profile of emitter_panel.gltf (0.6 + 0.9 P1 + 0.5
+// P2, mostly forward): the estimator's samples carry the profile, in shadowed mc and in the
+// control variates' residual alike, and the SH part is the emitters' SH product.
+Scene board_scene_with_emitter() {
+  Scene scene = board_scene();
+  scene.lights.at(0).emission_profile = {0.6, 0.9, 0.5};
+  return scene;
+}
+
+// Control variates against shadowed mc (the header comment's z statistic), and their noise; true
+// when the statistics pass (the caller's test fails through the EXPECTs otherwise).
+struct ControlVariateFigures {
+  double cv_sigma = 0, mc_sigma = 0;
+};
+ControlVariateFigures check_control_variates_unbiased(const Scene& scene, const char* label) {
+  ControlVariateFigures figures;
   Renderers renderers(scene, kWidth, kHeight);
-  ASSERT_TRUE(renderers.error.empty()) << "no OpenGL deferred renderer: " << renderers.error;
+  EXPECT_TRUE(renderers.error.empty()) << "no OpenGL deferred renderer: " << renderers.error;
+  if (!renderers.error.empty()) return figures;
   GlDeferredRenderer* shadowed = renderers.shadowed.get();
   GlDeferredRenderer* plain = renderers.plain.get();
   const GpuGBuffer gbuffer = shadowed->render_gbuffer();
@@ -165,15 +180,16 @@ TEST(GlDeferredRendererShadows, ControlVariatesAreUnbiasedAgainstShadowedMonteCa
     truncation_squared += truncation * truncation;
     mc_variance += mc.standard_error[p] * mc.standard_error[p] * kReplicates * kMcFrames * kSamples;
   }
-  ASSERT_GT(pixels, 500);
+  EXPECT_GT(pixels, 500);
+  if (pixels == 0) return figures;
   const double mean_z_squared = z_squared / pixels;
   const double mean_z_squared_without_visibility = z_squared_without_visibility / pixels;
   const double total_z = (total_cv - total_mc) / std::sqrt(total_variance);
   const double cv_sigma = std::sqrt(cv_variance / pixels), mc_sigma = std::sqrt(mc_variance / pixels);
-  std::printf("board scene %d x %d, sh order %d: %d surface pixels (%d with occlusion noise); mean z^2 of "
+  std::printf("%s %d x %d, sh order %d: %d surface pixels (%d with occlusion noise); mean z^2 of "
               "(D_cv - D_mc) %.3f; mean z^2 of D_mc against 0 (visibility ignored) %.1f; totals: D_cv %.4g, "
               "D_mc %.4g, z %.2f\n",
-              kWidth, kHeight, kOrder, pixels, shadowed_pixels, mean_z_squared, mean_z_squared_without_visibility,
+              label, kWidth, kHeight, kOrder, pixels, shadowed_pixels, mean_z_squared, mean_z_squared_without_visibility,
               total_cv, total_mc, total_z);
   const double time_ratio = cv.median_frame_milliseconds / mc.median_frame_milliseconds;
   std::printf("noise per sample (RMS over the surface pixels of the per-pixel standard deviation, red): control "
@@ -190,10 +206,28 @@ TEST(GlDeferredRendererShadows, ControlVariatesAreUnbiasedAgainstShadowedMonteCa
   // The shadow is there: ignoring visibility would be far off.
   EXPECT_GT(mean_z_squared_without_visibility, 10.0);
   EXPECT_LT(total_cv, 0.0);
+  figures.cv_sigma = cv_sigma;
+  figures.mc_sigma = mc_sigma;
+  return figures;
+}
+
+TEST(GlDeferredRendererShadows, ControlVariatesAreUnbiasedAgainstShadowedMonteCarloAndReduceTheNoise) {
+  const ControlVariateFigures figures = check_control_variates_unbiased(board_scene(), "board scene");
   // Less noise at equal samples: none where the light is unoccluded (measured ratio 0.878; 0.87
   // with other random numbers). In the penumbra the residual is the noisier of the two (the light's
   // occluded part, overhead, has the larger integrand), so the ratio depends on the scene.
-  EXPECT_LT(cv_sigma, 0.95 * mc_sigma);
+  EXPECT_LT(figures.cv_sigma, 0.95 * figures.mc_sigma);
+}
+
+// Shadows of a band-limited emitter: D_mc is shadowed mc of the emitter against the CPU reference
+// of the emitter (which integrates the profile by quadrature), so a wrong profile in mc's samples
+// biases every lit pixel, and D_cv is the residual with the profile.
+TEST(GlDeferredRendererShadows, ControlVariatesOfABandLimitedEmitterAreUnbiased) {
+  const Scene scene = board_scene_with_emitter();
+  const SceneFeatureSet features = derive_scene_features(scene);
+  EXPECT_TRUE(features.has(SceneFeature::emitters));
+  EXPECT_TRUE(features.has(SceneFeature::shadows));
+  check_control_variates_unbiased(scene, "board scene, band-limited emitter");
 }
 
 TEST(GlDeferredRendererShadows, ShadowRayStepBoundsAndRejections) {
@@ -214,7 +248,7 @@ TEST(GlDeferredRendererShadows, ShadowRayStepBoundsAndRejections) {
   mesh.triangles = {glm::uvec3(0, 1, 2)};
   triangle.meshes.push_back(mesh);
   EXPECT_NEAR(shadow_ray_epsilon(triangle), 5e-4, 1e-12);
-  // Shadows together with a medium or emitters are not drawn yet: rejected, never drawn without.
+  // Shadows together with a medium are not drawn yet: rejected, never drawn without.
   Scene foggy = board_scene();
   foggy.medium = HomogeneousMedium{};
   GlDeferredRendererOptions options;
@@ -246,8 +280,8 @@ TEST(GlDeferredRendererShadows, ShadowRayStepBoundsAndRejections) {
 // With the same random numbers, the control variates' residual (cv - sh, sh from a renderer without
 // shadows) is exactly shadowed mc minus unshadowed mc: the same samples weighted by V - 1, V and 1
 // (Eq. 17's residual, sample by sample; only float rounding apart).
-TEST(GlDeferredRendererShadows, TheResidualIsShadowedMinusUnshadowedMonteCarloWithTheSameSamples) {
-  const Scene scene = board_scene();
+// With the same random numbers (the comment above), for one scene.
+void check_residual_identity(const Scene& scene) {
   Renderers renderers(scene, kWidth, kHeight);
   ASSERT_TRUE(renderers.error.empty()) << "no OpenGL deferred renderer: " << renderers.error;
   GlDeferredRenderer* shadowed = renderers.shadowed.get();
@@ -271,6 +305,15 @@ TEST(GlDeferredRendererShadows, TheResidualIsShadowedMinusUnshadowedMonteCarloWi
               "%.4g\n", worst, largest, std::sqrt(residual_squares / cv.values.size()));
   EXPECT_GT(residual_squares, 0.0);
   EXPECT_LT(worst, 1e-6 * largest);
+}
+
+TEST(GlDeferredRendererShadows, TheResidualIsShadowedMinusUnshadowedMonteCarloWithTheSameSamples) {
+  {
+    SCOPED_TRACE("uniform light");
+    check_residual_identity(board_scene());
+  }
+  SCOPED_TRACE("band-limited emitter");
+  check_residual_identity(board_scene_with_emitter());
 }
 
 }  // namespace

@@ -116,6 +116,18 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
     EXPECT_TRUE(contains(preprocessed.output, "emission_weighted_basis_integrals(light, point"));
   }
+  // Emitters with mc (and the sh methods' shadow residual): every sample times the profile.
+  for (const RenderPlan& plan : {emitters, make_render_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::shadows})}) {
+    const Preprocessed preprocessed = preprocess(lighting_shader_source(ShadingMethod::mc, 3, kBrdfShDefines, plan));
+    ASSERT_EQ(preprocessed.exit_code, 0) << preprocessed.output;
+    EXPECT_TRUE(contains(preprocessed.output, "render_emission_factor(shclip_mc_world_direction(light, l))"));
+  }
+  const Preprocessed emitter_shadows = preprocess(lighting_shader_source(
+      ShadingMethod::sh, 3, kBrdfShDefines, make_render_plan(SceneFeatureSet{SceneFeature::emitters, SceneFeature::shadows}),
+      3));
+  ASSERT_EQ(emitter_shadows.exit_code, 0) << emitter_shadows.output;
+  EXPECT_TRUE(contains(emitter_shadows.output, "render_emission_factor(shclip_mc_world_direction(light, l))"));
+  EXPECT_TRUE(contains(emitter_shadows.output, "emission_weighted_basis_integrals(light, point"));
   // Portals with the sh methods: the environment rotated into the shading frame and multiplied
   // with the BRDF by the triple-product table, the portal projected to order 3 + 5 - 1.
   const RenderPlan portals = make_render_plan(SceneFeatureSet{SceneFeature::portals, SceneFeature::diffuse});

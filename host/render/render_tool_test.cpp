@@ -253,7 +253,7 @@ TEST_F(RenderTool, FeaturesUsageAndSceneErrors) {
 }
 
 // A scene that marks an effect a method cannot draw yet (a light with an emission profile: drawn by
-// sh, sh-legendre and the reference, not by ltc, arvo, mc or the Vulkan backend) is rejected with
+// sh, sh-legendre, mc and the reference, not by ltc, arvo or the Vulkan backend) is rejected with
 // "not implemented yet", never rendered without the effect. A shadowing scene is rendered
 // unshadowed with a warning saying so.
 TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
@@ -264,7 +264,7 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   std::ofstream(path("emitter.gltf")) << text;
   const ToolRun features = run("--features '" + path("emitter.gltf") + "'");
   EXPECT_EQ(features.out, "emitters\ndiffuse\n") << features.err;
-  for (const char* method : {"ltc", "arvo", "mc"}) {
+  for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected =
         run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
     EXPECT_EQ(rejected.exit_code, 1) << method;
@@ -272,8 +272,8 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
         << method << ": " << rejected.err;
     EXPECT_FALSE(fs::exists(path("x.exr")));
   }
-  // The sh methods and the reference draw band-limited emitters.
-  for (const char* method : {"sh-legendre", "reference"}) {
+  // The sh methods, mc and the reference draw band-limited emitters.
+  for (const char* method : {"sh-legendre", "mc", "reference"}) {
     const ToolRun drawn = run("'" + path("emitter.gltf") + "' --size 8x4 --quiet --order 2 --frames 1 --method " +
                               method + " --out '" + path("emitter.exr") + "'");
     EXPECT_EQ(drawn.exit_code, 0) << method << ": " << drawn.err;

@@ -67,6 +67,12 @@
 //   SHCLIP_MC_STRATEGY             0 (default): both strategies with MIS; 1: light sampling only;
 //                                  2: BRDF sampling only (unbiased too, for comparisons and
 //                                  debugging: README.md gives the variance of each).
+//   SHCLIP_MC_EMISSION_FACTOR(light, l)
+//                                  optional: a factor of the light's radiance along the sample
+//                                  direction l (shading frame, towards the light; the world
+//                                  direction is shclip_mc_world_direction(light, l)), for a
+//                                  band-limited emission profile (host/render's lighting.frag);
+//                                  undefined: uniform emission
 //   SHCLIP_MC_INTEGRAND            0 (default): L f cos, unshadowed; 1: V L f cos, shadowed;
 //                                  2: (V - 1) L f cos, the occluded residual of a control variate
 //                                  (Belcour et al. 2018, Sec. 5.2, Eq. 17: the unshadowed integral
@@ -465,13 +471,21 @@ float shclip_mc_mis_weight(float pdf, float other_pdf) {
 // shadow ray starts at the point moved by epsilon along the normal (z) and ends epsilon before the
 // light's plane, where the ray from that origin meets it: t = (plane_offset - epsilon
 // plane_normal.z) / (plane_normal . l).
+#ifndef SHCLIP_MC_WORLD_DIRECTION
+#define SHCLIP_MC_WORLD_DIRECTION
+// A direction of the point's shading frame in world space.
+vec3 shclip_mc_world_direction(ShclipMcPreparedLight light, vec3 l) {
+  return light.frame.tangent * l.x + light.frame.bitangent * l.y + light.frame.normal * l.z;
+}
+#endif
+
 #if !defined(SHCLIP_MC_INTEGRAND_FACTOR) && SHCLIP_MC_INTEGRAND != 0
 #define SHCLIP_MC_INTEGRAND_FACTOR
 float shclip_mc_integrand_factor(ShclipMcPreparedLight light, vec3 l) {
   float epsilon = SHCLIP_MC_VISIBILITY_EPSILON;
   float t_plane = (light.plane_offset - epsilon * light.plane_normal.z) / shclip_dot(light.plane_normal, l);
   vec3 origin = light.world_position + light.frame.normal * epsilon;
-  vec3 direction = light.frame.tangent * l.x + light.frame.bitangent * l.y + light.frame.normal * l.z;
+  vec3 direction = shclip_mc_world_direction(light, l);
   float visibility = shclip_is_finite(t_plane) && t_plane > epsilon
                          ? shclip_mc_segment_visibility(origin, direction, t_plane - epsilon)
                          : 1.0;
@@ -507,6 +521,9 @@ vec3 shclip_mc_estimate_one_sample(ShclipMcPreparedLight light, ShclipGgxMateria
     float weight =
         light_sample.winding_sign * l.z * shclip_mc_mis_weight(light_pdf, brdf_pdf) * light.total_solid_angle;
     vec3 contribution = shclip_evaluate_brdf(material, view, l) * weight;
+#if defined(SHCLIP_MC_EMISSION_FACTOR)
+    contribution = contribution * SHCLIP_MC_EMISSION_FACTOR(light, l);
+#endif
 #if SHCLIP_MC_INTEGRAND != 0
     if (weight != 0.0 && shclip_is_finite(contribution)) contribution = contribution * shclip_mc_integrand_factor(light, l);
 #endif
@@ -524,6 +541,9 @@ vec3 shclip_mc_estimate_one_sample(ShclipMcPreparedLight light, ShclipGgxMateria
       float light_pdf = coverage.y / light.total_solid_angle;
       float weight = coverage.x * l.z * shclip_mc_mis_weight(brdf_pdf, light_pdf) / brdf_pdf;
       vec3 contribution = shclip_evaluate_brdf(material, view, l) * weight;
+#if defined(SHCLIP_MC_EMISSION_FACTOR)
+      contribution = contribution * SHCLIP_MC_EMISSION_FACTOR(light, l);
+#endif
 #if SHCLIP_MC_INTEGRAND != 0
       if (weight != 0.0 && shclip_is_finite(contribution)) contribution = contribution * shclip_mc_integrand_factor(light, l);
 #endif

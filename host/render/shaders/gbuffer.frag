@@ -7,6 +7,7 @@
 // Single-sided materials and one-sided lights are drawn with back-face culling, so a pixel sees
 // exactly what the ray caster and host/reference/emitter_visibility.h see.
 #version 450
+#extension GL_GOOGLE_include_directive : require
 
 layout(location = 0) in vec3 world_position;
 layout(location = 1) in vec3 world_normal;
@@ -40,6 +41,7 @@ uniform vec3 camera_position;
 uniform vec3 emitter_normal;
 uniform int emission_profile_count;
 uniform float emission_profile[16];
+#include "legendre_series.glsl"
 #endif
 
 layout(location = 0) out vec4 position_and_kind;
@@ -57,18 +59,8 @@ void main() {
   diffuse_and_roughness = vec4(diffuse_color, roughness);
 #if defined(SHCLIP_FEATURE_EMITTERS) && !defined(SHCLIP_RENDER_VULKAN)
   if (emission_profile_count > 0) {
-    // sum_l a_l P_l(x) by the Legendre recurrence P_l = ((2l - 1) x P_(l-1) - (l - 1) P_(l-2)) / l.
     float x = dot(normalize(camera_position - world_position), emitter_normal);
-    float previous = 1.0, current = x, profile = emission_profile[0];
-    for (int l = 1; l < emission_profile_count; ++l) {
-      if (l > 1) {
-        float next = (float(2 * l - 1) * x * current - float(l - 1) * previous) / float(l);
-        previous = current;
-        current = next;
-      }
-      profile += emission_profile[l] * current;
-    }
-    diffuse_and_roughness.rgb *= profile;
+    diffuse_and_roughness.rgb *= legendre_series(emission_profile, emission_profile_count, x);
   }
 #endif
   specular_and_exponent = vec4(specular_f0, phong_exponent);

@@ -20,7 +20,9 @@
 // Then the scene's effects (host/features/render_plan.h), each compiled only when defined:
 //   SHCLIP_FEATURE_POLYGON_LIGHTS  the loop over the polygon lights (without it, or EMITTERS, a
 //                                  pixel sees none)
-//   SHCLIP_FEATURE_EMITTERS        band-limited emitters, for the sh methods under OpenGL, with
+//   SHCLIP_FEATURE_EMITTERS        band-limited emitters, for the sh methods and mc under OpenGL
+//                                  (mc, and the sh methods' shadow residual: each sample times the
+//                                  profile along its direction, render_emission_factor); sh with
 //                                  SHCLIP_BRDF_ORDER N (the BRDF's order), SHCLIP_EMISSION_ORDER M
 //                                  (the profiles' order) and SHCLIP_MAX_ORDER = N + M - 1 (the
 //                                  polygon's projection): each light's emission profile, zonal
@@ -88,6 +90,30 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #include "lighting_shadows.glsl"  // before the estimator: its integrand and the shadow rays
 #endif
 
+#if defined(SHCLIP_FEATURE_EMITTERS)
+// Per light (GlDeferredRenderer packs the same std430 layout, 80 bytes): the front normal and the
+// Legendre coefficients of the emission profile (1, 0, ... for a uniform light).
+struct EmissionProfile {
+  vec4 normal;
+  float legendre[16];
+};
+layout(std430, binding = 2) readonly buffer EmissionProfiles {
+  EmissionProfile emission_profiles[];
+};
+#if defined(SHCLIP_RENDER_PROGRESSIVE)
+// The Monte Carlo estimator's samples (mc, and the sh methods' occluded residual with shadows)
+// carry the light's profile along their direction: the radiance leaving the light towards the
+// point, sum_l a_l P_l(-w . n) for the direction w from the point to the light.
+#include "legendre_series.glsl"
+int render_estimated_light = 0;  // the light monte_carlo_light_estimate samples
+float render_emission_factor(vec3 direction_to_light) {
+  return legendre_series(emission_profiles[render_estimated_light].legendre, 16,
+                         -dot(direction_to_light, emission_profiles[render_estimated_light].normal.xyz));
+}
+#define SHCLIP_MC_EMISSION_FACTOR(light, l) render_emission_factor(shclip_mc_world_direction(light, l))
+#endif
+#endif
+
 #if defined(SHCLIP_RENDER_METHOD_SH)
 #include "shclip/shclip.glsl"
 #include "shclip/ggx_brdf.glsl"
@@ -110,8 +136,8 @@ layout(constant_id = 0) const int render_small_polygon_loop_budget = 2147483647;
 #error "define SHCLIP_RENDER_METHOD_SH, SHCLIP_RENDER_METHOD_LTC, SHCLIP_RENDER_METHOD_ARVO or SHCLIP_RENDER_METHOD_MC"
 #endif
 
-#if defined(SHCLIP_FEATURE_EMITTERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
-#error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
+#if defined(SHCLIP_FEATURE_EMITTERS) && (!(defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_METHOD_MC)) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass but for the sh methods and mc under OpenGL (issue 7)"
 #endif
 #if defined(SHCLIP_FEATURE_PORTALS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
 #error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
@@ -181,17 +207,6 @@ uniform vec3 camera_position;
 
 layout(location = 0) out vec4 color;
 
-#if defined(SHCLIP_FEATURE_EMITTERS)
-// Per light (GlDeferredRenderer packs the same std430 layout, 80 bytes): the front normal and the
-// Legendre coefficients of the emission profile (1, 0, ... for a uniform light).
-struct EmissionProfile {
-  vec4 normal;
-  float legendre[16];
-};
-layout(std430, binding = 2) readonly buffer EmissionProfiles {
-  EmissionProfile emission_profiles[];
-};
-#endif
 #if defined(SHCLIP_FEATURE_EMITTERS) || defined(SHCLIP_FEATURE_PORTALS)
 // The non-zero G(k, i, j) = integral of y_k y_i y_j, k < SHCLIP_BRDF_ORDER^2 (result),
 // i < SHCLIP_MAX_ORDER^2 (polygon), j < SHCLIP_EMISSION_ORDER^2 (emission or environment).
@@ -260,6 +275,9 @@ vec3 monte_carlo_light_estimate(int light, SurfacePoint point) {
   material.f0 = point.specular_f0;
   material.diffuse_albedo = point.diffuse_albedo;
   uvec3 seed = uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * light_count + light));
+#if defined(SHCLIP_FEATURE_EMITTERS)
+  render_estimated_light = light;  // render_emission_factor's light
+#endif
   return shclip_mc_estimate_polygon_light(point.position, point.frame.normal, camera_position - point.position,
                                           material, vertices, count, render_lights[light].radiance.rgb,
                                           render_lights[light].two_sided != 0, seed, mc_samples_per_frame);
