@@ -1,13 +1,15 @@
 // Golden images (label render): every asset scene rendered offscreen by the OpenGL deferred
-// renderer with every GPU method at 160 x 90, compared with the committed EXR in
-// tests/golden/images/SCENE_METHOD.exr. A missing golden FAILS (with the command that makes it).
+// renderer with every GPU method that draws it at 160 x 90 (golden_cases), compared with the
+// committed EXR in tests/golden/images/SCENE_METHOD[ORDER][_shadowed].exr. A missing golden FAILS (with the command that makes it).
 //
 // Regenerate, after a deliberate change of what a method computes:
 //     cmake --build build --target shclip-regenerate-goldens
 // (runs this binary with SHCLIP_REGENERATE_GOLDENS=1: it writes the goldens instead of comparing).
 //
 // Tolerances. The goldens come from this renderer on Mesa's llvmpipe; on the same driver a render
-// is bit-identical (measured: RMSE 0), so any difference there is a change of behaviour. Another
+// was bit-identical when they were made (RMSE 0; since a restructuring of the shader's loops the
+// sh images differ by float rounding, relative RMSE <= 4.9e-7: tests/golden/README.md), so a
+// difference above rounding there is a change of behaviour. Another
 // driver runs the same float shaders with other rounding (fused multiply-adds, its own sqrt/exp),
 // and rasterises silhouette pixels by its own rules. Hence, per image:
 //   - relative RMSE (over all pixels and channels, against the golden's RMS) <= 1e-3: a change of
@@ -47,46 +49,63 @@ constexpr double kMaximumFractionOfPixelsOff = 0.01;
 struct GoldenCase {
   std::string scene;  // assets/scenes/NAME.gltf
   ShadingMethod method;
+  int order = kShOrder;  // the sh methods'
+  bool shadows = false;  // GlDeferredRendererOptions::shadows (the sh methods by control variates, mc)
 };
 
+// Every asset scene with every method that draws it. The scenes of issue 7's effects (a medium,
+// portals, band-limited emitters: the sh methods only) with sh-legendre at the order their own
+// tests use (gl_deferred_renderer_{medium,portal,emitter}_test), so that a run of the whole suite
+// compiles those variants once (Mesa's shader cache); shadow_board also shadowed, by control
+// variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc.
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
-  for (const char* scene : {"room_spheres", "polygon_lights", "glossy_plane"})
+  for (const char* scene : {"room_spheres", "polygon_lights", "glossy_plane", "diffuse_quad", "shadow_board"})
     for (ShadingMethod method : {ShadingMethod::sh, ShadingMethod::sh_legendre, ShadingMethod::ltc, ShadingMethod::arvo,
                                  ShadingMethod::mc})
       cases.push_back({scene, method});
+  cases.push_back({"shadow_board", ShadingMethod::sh, kShOrder, true});
+  cases.push_back({"shadow_board", ShadingMethod::mc, kShOrder, true});
+  cases.push_back({"fog_quad", ShadingMethod::sh_legendre, 8});
+  cases.push_back({"portal_window", ShadingMethod::sh_legendre, 6});
+  cases.push_back({"emitter_panel", ShadingMethod::sh_legendre, 6});
   return cases;
 }
 
-std::string golden_path(const GoldenCase& c) {
-  return std::string(SHCLIP_GOLDEN_DIRECTORY) + "/" + c.scene + "_" + shading_method_name(c.method) + ".exr";
+std::string case_label(const GoldenCase& c) {
+  return c.scene + "_" + shading_method_name(c.method) + (c.order != kShOrder ? std::to_string(c.order) : "") +
+         (c.shadows ? "_shadowed" : "");
 }
+
+std::string golden_path(const GoldenCase& c) { return std::string(SHCLIP_GOLDEN_DIRECTORY) + "/" + case_label(c) + ".exr"; }
 
 bool regenerating() {
   const char* value = std::getenv("SHCLIP_REGENERATE_GOLDENS");
   return value && std::string(value) == "1";
 }
 
-// One scene and renderer per scene file, made on first use.
+// One scene and renderer per scene file and shadow setting, made on first use.
 struct SceneRenderer {
   Scene scene;
   std::unique_ptr<GlDeferredRenderer> renderer;
 };
-SceneRenderer& scene_renderer(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<SceneRenderer>> renderers;
-  std::unique_ptr<SceneRenderer>& entry = renderers[name];
+SceneRenderer& scene_renderer(const std::string& name, bool shadows) {
+  static std::map<std::pair<std::string, bool>, std::unique_ptr<SceneRenderer>> renderers;
+  std::unique_ptr<SceneRenderer>& entry = renderers[{name, shadows}];
   if (!entry) {
     entry = std::make_unique<SceneRenderer>();
     entry->scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/" + name + ".gltf").scene;
-    entry->renderer = std::make_unique<GlDeferredRenderer>(entry->scene, kWidth, kHeight);
+    GlDeferredRendererOptions options;
+    options.shadows = shadows;
+    entry->renderer = std::make_unique<GlDeferredRenderer>(entry->scene, kWidth, kHeight, options);
   }
   return *entry;
 }
 
 RgbImage render(const GoldenCase& c) {
-  GlDeferredRenderer& renderer = *scene_renderer(c.scene).renderer;
-  const int frames = c.method == ShadingMethod::mc ? kMonteCarloFrames : 1;
-  return renderer.render(c.method, kShOrder, frames).radiance;
+  GlDeferredRenderer& renderer = *scene_renderer(c.scene, c.shadows).renderer;
+  const int frames = renderer.draws_shadows(c.method) || c.method == ShadingMethod::mc ? kMonteCarloFrames : 1;
+  return renderer.render(c.method, c.order, frames).radiance;
 }
 
 class GoldenImage : public ::testing::TestWithParam<GoldenCase> {};
@@ -120,15 +139,15 @@ TEST_P(GoldenImage, MatchesTheCommittedGolden) {
       }
       pixels_off += off ? 1 : 0;
     }
-  std::printf("%s %s: relative RMSE %.3g, max error %.3g, %d pixel(s) off by more than %.0e relative\n",
-              c.scene.c_str(), shading_method_name(c.method), difference.relative_rmse, difference.max_abs_error,
+  std::printf("%s: relative RMSE %.3g, max error %.3g, %d pixel(s) off by more than %.0e relative\n",
+              case_label(c).c_str(), difference.relative_rmse, difference.max_abs_error,
               pixels_off, kPixelTolerance);
   EXPECT_LE(difference.relative_rmse, kMaximumRelativeRmse);
   EXPECT_LE(pixels_off, static_cast<int>(kMaximumFractionOfPixelsOff * kWidth * kHeight));
 }
 
 std::string case_name(const ::testing::TestParamInfo<GoldenCase>& info) {
-  std::string name = info.param.scene + "_" + shading_method_name(info.param.method);
+  std::string name = case_label(info.param);
   for (char& character : name)
     if (character == '-') character = '_';
   return name;

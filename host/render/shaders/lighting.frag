@@ -249,6 +249,11 @@ float medium_light_transmittance(int light, vec3 position) {
 layout(std430, binding = 8) readonly buffer MaterialShOrders {
   int material_sh_orders[];
 };
+// The order a surface point is integrated at: its material's, or (without per-material orders)
+// the compile-time constant, so that those variants compile exactly as with one order.
+#define RENDER_SH_ORDER(point) (point).sh_order
+#else
+#define RENDER_SH_ORDER(point) SHCLIP_MAX_ORDER
 #endif
 
 struct SurfacePoint {
@@ -334,7 +339,7 @@ vec3 light_contribution(int light, SurfacePoint point) {
   float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), two_sided);
   ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
   float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
-  shclip_project_polygon_onto_spherical_harmonics(visible, point.sh_order, basis_integrals);
+  shclip_project_polygon_onto_spherical_harmonics(visible, RENDER_SH_ORDER(point), basis_integrals);
 #if defined(SHCLIP_FEATURE_EMITTERS)
   float emission_weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
   emission_weighted_basis_integrals(light, point, basis_integrals, emission_weighted);
@@ -344,7 +349,7 @@ vec3 light_contribution(int light, SurfacePoint point) {
   // (integral of A, of B, of C): the cosine-weighted GGX's F0-linear part, its constant part and
   // the Lambert lobe max(0, z) / pi.
   vec3 parts = shclip_brdf_sh_integrate_parts(basis_integrals, point.roughness, point.frame.cos_theta_view,
-                                              point.sh_order);
+                                              RENDER_SH_ORDER(point));
 #endif
   vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
 #if defined(SHCLIP_FEATURE_SHADOWS)
