@@ -18,7 +18,7 @@ target_compile_options(shclip-render-reference PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(shclip-render-reference PRIVATE shclip_host_reference)
 
 shclip_add_host_unit_tests(shclip_host_reference
-  polygon_light_integral_test portal_integral_test emitter_visibility_test medium_scattering_test parallel_rows_test reference_renderer_test
+  polygon_light_integral_test portal_integral_test emitter_visibility_test medium_scattering_test medium_portal_test parallel_rows_test reference_renderer_test
   render_progress_test render_reference_tool_test)
 if(TARGET render_reference_tool_test)
   # The tool test runs the built binary.

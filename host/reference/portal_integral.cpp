@@ -1,5 +1,7 @@
 #include "portal_integral.h"
 
+#include "medium_scattering.h"
+
 namespace shclip::host {
 
 glm::dvec3 PortalLighting::radiance(int portal, const glm::dvec3& direction) const {
@@ -23,8 +25,11 @@ LightIntegral integrate_portals(const Scene& scene, const PortalLighting& lighti
     const LightIntegral integral = integrate_directional_radiance_over_polygon(
         portal.vertices, portal.front_normal, point,
         [&](const glm::dvec3& direction) { return lighting.radiance(static_cast<int>(p), direction); }, options);
-    sum.radiance += integral.radiance;
-    sum.error_estimate += integral.error_estimate;
+    // In a medium, the environment reaching the point is attenuated as at the portal's centre
+    // (medium_scattering.h, as for a light).
+    const double transmittance = scene.medium ? portal_transmittance_at_centre(*scene.medium, portal, point.position) : 1.0;
+    sum.radiance += transmittance * integral.radiance;
+    sum.error_estimate += transmittance * integral.error_estimate;
     sum.integrand_evaluations += integral.integrand_evaluations;
   }
   return sum;

@@ -49,7 +49,9 @@ struct PortalLighting {
 // projects each to that order (project_environment_onto_spherical_harmonics).
 PortalLighting prepare_portal_lighting(const Scene& scene, int environment_order = 0);
 
-// The sum over the scene's portals, in their order, at the point (see above).
+// The sum over the scene's portals, in their order, at the point (see above); in a medium
+// (scene.medium) each portal's share attenuated by its transmittance at its centre
+// (medium_scattering.h, portal_transmittance_at_centre).
 LightIntegral integrate_portals(const Scene& scene, const PortalLighting& lighting, const ShadingPoint& point,
                                 const ground_truth::QuadratureOptions& options = portal_quadrature_options());
 

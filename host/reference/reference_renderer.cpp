@@ -90,8 +90,6 @@ double largest_channel(const RgbImage& image, std::size_t pixel) {
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options) {
   // An effect this renderer cannot draw yet is an error, never ignored (render_plan.h).
   make_renderer_plan(derive_scene_features(scene), reference_renderer_features(), "the CPU reference renderer");
-  if (scene.medium && !scene.portals.empty())
-    throw NotImplementedYet("the scene calls for portals in a medium: not implemented yet in the CPU reference renderer");
   const PortalLighting portals = prepare_portal_lighting(scene, options.environment_order);
   const std::vector<PixelMaterial> materials = checked_materials(gbuffer, scene, options.brdf);
   const PrimaryRays rays(scene.camera, gbuffer.width, gbuffer.height);
@@ -140,7 +138,7 @@ ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, con
         if (const auto segment = ray_segment_in_box(region, ray.origin, direction, end_distance)) {
           radiance *= std::exp(-scene.medium->extinction * (segment->exit - segment->enter));
           const InscatteredRadiance scattered =
-              inscattered_radiance(scene, *scene.medium, ray.origin, direction, *segment, options.medium);
+              inscattered_radiance(scene, *scene.medium, ray.origin, direction, *segment, options.medium, &portals);
           radiance += scattered.radiance;
           render.error_estimate[pixel] += static_cast<float>(scattered.error_estimate);
           evaluations[pixel] += scattered.integrand_evaluations;

@@ -223,9 +223,9 @@ namespace {
 // A band-limited emitter seen from below its plane: each emitter pixel is the radiance times the
 // profile of the cosine between the light's normal and the direction to the camera; surfaces get
 // the profile too (a forward-peaked profile brightens the floor under the light less than the
-// uniform light, by at most its range). A scene marking portals in a medium is rejected (media
-// are drawn: medium_scattering_test.cpp; portals: portal_integral_test.cpp).
-TEST(ReferenceRenderer, DrawsBandLimitedEmittersAndRejectsPortalsInAMedium) {
+// uniform light, by at most its range). (Media: medium_scattering_test.cpp; portals:
+// portal_integral_test.cpp; portals in a medium: medium_portal_test.cpp.)
+TEST(ReferenceRenderer, DrawsBandLimitedEmitters) {
   Scene scene = load_gltf_scene(kScenes + "/diffuse_quad.gltf").scene;
   glm::dmat4 camera_to_world(1.0);
   camera_to_world[3] = glm::dvec4(0.0, 0.8, 3.5, 1.0);
@@ -256,21 +256,6 @@ TEST(ReferenceRenderer, DrawsBandLimitedEmittersAndRejectsPortalsInAMedium) {
   EXPECT_GT(emitter_pixels, 0);
   EXPECT_GT(surface_pixels, 100);
 
-  PolygonPortal portal;
-  portal.name = "window";
-  portal.vertices = scene.lights[0].vertices;
-  portal.front_normal = scene.lights[0].front_normal;
-  portal.environment_path = "sky.exr";
-  scene.portals.push_back(portal);
-  scene.medium = make_homogeneous_medium(0.1, glm::dvec3(0.5), PhaseFunctionKind::isotropic, 0.0);
-  try {
-    render_reference(scene, 4, 2);
-    ADD_FAILURE() << "a scene with a portal in a medium was rendered";
-  } catch (const InvalidInput& error) {
-    EXPECT_NE(std::string(error.what()).find("portals in a medium: not implemented yet in the CPU reference renderer"),
-              std::string::npos)
-        << error.what();
-  }
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ AxisAlignedBox medium_region(const Scene& scene) {
     for (const glm::vec3& position : mesh.positions) include(glm::dvec3(position));
   for (const PolygonLight& light : scene.lights)
     for (const glm::dvec3& vertex : light.vertices) include(vertex);
+  for (const PolygonPortal& portal : scene.portals)
+    for (const glm::dvec3& vertex : portal.vertices) include(vertex);
   if (box.lower.x > box.upper.x) return {};
   return box;
 }

@@ -1,11 +1,11 @@
 // Where a scene's homogeneous medium (scene_effects.h, SHCLIP_medium) is, and its phase lobe, as
 // every renderer that draws it uses them (host/reference/README.md, "The medium").
 //
-// Region: the medium fills the axis-aligned bounding box of the scene's meshes and lights (the
-// "scene"), not all space: a camera ray is attenuated and scatters only along the part of it that
+// Region: the medium fills the axis-aligned bounding box of the scene's meshes, lights and portals
+// (the "scene"), not all space: a camera ray is attenuated and scatters only along the part of it that
 // lies in the box, so a ray that hits nothing has a finite in-scattering segment (up to its exit
 // from the box), and light travelling from a light to a point in the box stays in it (the box is
-// convex and holds both).
+// convex and holds both; the light through a portal is attenuated from the portal on).
 //
 // Phase lobe: the phase function as a zonal lobe (shclip/zonal_lobes.h) about the eye ray's
 // direction d (from the camera into the scene): light arriving at a point from direction w (w
@@ -28,8 +28,8 @@ struct AxisAlignedBox {
   glm::dvec3 lower{0.0}, upper{0.0};
 };
 
-// The bounding box of every mesh position and light vertex (a box of zero size at the origin for a
-// scene with neither).
+// The bounding box of every mesh position, light vertex and portal vertex (a box of zero size at
+// the origin for a scene with none).
 AxisAlignedBox medium_region(const Scene& scene);
 
 // The part [enter, exit] of the ray origin + t * direction (direction unit length), 0 <= t <=
