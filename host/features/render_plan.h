@@ -52,7 +52,7 @@ const char* scene_feature_define(SceneFeature feature);
 RenderPlan make_render_plan(const SceneFeatureSet& features);
 
 // The features the deferred renderers draw today (polygon-lights, diffuse, glossy) and those of
-// the CPU reference (the same and emitters, medium, portals; not portals in a medium).
+// the CPU reference (the same and emitters, medium, portals, portals in a medium too).
 SceneFeatureSet deferred_renderer_features();
 SceneFeatureSet reference_renderer_features();
 

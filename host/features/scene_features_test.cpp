@@ -42,6 +42,9 @@ TEST(SceneFeatures, AssetScenes) {
   EXPECT_EQ(features_of("fog_quad.gltf"), "polygon-lights\nmedium\ndiffuse\n");
   // diffuse_quad's floor under a skylight portal onto the sky (SHCLIP_portal), no light.
   EXPECT_EQ(features_of("portal_window.gltf"), "portals\ndiffuse\n");
+  // The effects combined: a quad light and a skylight portal over a matte floor in fog, a sphere
+  // (roughness 0.5) under the skylight that shadows the floor.
+  EXPECT_EQ(features_of("portal_fog_room.gltf"), "polygon-lights\nportals\nmedium\nshadows\ndiffuse\nglossy\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

@@ -14,7 +14,8 @@
 //     transmittance along the eye ray's part inside the medium's region (up to the surface or the
 //     light it sees, or to the region's exit), and the in-scattering of that part is added;
 //   - a surface hit also gets the environment through the scene's portals (portal_integral.h;
-//     not in a medium: NotImplementedYet).
+//     in a medium attenuated from the portal's centre, and the eye ray scatters it in, as for a
+//     light: medium_scattering.h).
 // Each pixel's error estimate is the sum over its lights of the quadrature's estimates (a bound
 // on |error| of each of its channels, in radiance units); emitter and background pixels have 0.
 //
@@ -72,8 +73,8 @@ struct ReferenceRender {
 // Shades a G-buffer of the scene (render_gbuffer of the same scene and size). Throws InvalidInput
 // for a material that a pixel uses and the reference cannot integrate (roughness 0, see
 // reference_brdf_material), or a G-buffer whose arrays do not match its size or the scene, and
-// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet (portals
-// in a medium), and the environment map's errors (environment_map.h);
+// NotImplementedYet (render_plan.h) for a scene that marks an effect it cannot draw yet, and the
+// environment map's errors (environment_map.h);
 // shadows are not drawn (the image is unshadowed by definition).
 ReferenceRender render_reference(const Scene& scene, const GBuffer& gbuffer, const ReferenceRenderOptions& options = {});
 // The same, ray casting the G-buffer first (with options.thread_count threads).

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <map>
 #include <string>
+#include <utility>
 
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
@@ -50,13 +52,39 @@ std::string float_literal(double value) {
   return text;
 }
 
+// The bits of a float, for a std430 table of 32-bit words.
+std::int32_t float_bits(float value) {
+  std::int32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+// A GL_STATIC_DRAW storage buffer of the words (one zero entry of 4 words when there are none, so
+// that the binding is valid).
+unsigned static_storage_buffer(const gpu::GlFunctions& gl, std::vector<std::int32_t> words) {
+  if (words.empty()) words.resize(4, 0);
+  unsigned buffer = 0;
+  gl.GenBuffers(1, &buffer);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+  gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words.size() * sizeof(std::int32_t)), words.data(),
+                GL_STATIC_DRAW);
+  gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  return buffer;
+}
+
 }  // namespace
 
-int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver) {
-  if (!cpu_driver || light_count <= 0) return std::max(1, requested);
+int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
+                                  int portal_count, int portal_order, bool zhf_projection) {
+  if (!cpu_driver || light_count + portal_count <= 0) return std::max(1, requested);
   // Half of the CPU drivers' 65535 loop iterations (gpu::cpu_driver_loop_budget with one integration).
   const long long budget = gpu::cpu_driver_loop_budget(1);
-  const long long per_step = static_cast<long long>(light_count) * (max_vertices * (order + 10) + 2 * order + 32);
+  const long long per_step =
+      static_cast<long long>(light_count) * (max_vertices * (order + 10) + 2 * order + 32) +
+      static_cast<long long>(portal_count) *
+          ((zhf_projection ? (2 * portal_order - 1) * (max_vertices * (portal_order + 6) + portal_order + 4)
+                           : max_vertices * (portal_order + 10)) +
+           portal_order * portal_order + 32);
   return static_cast<int>(std::max(1LL, std::min<long long>(requested, budget / per_step)));
 }
 
@@ -89,7 +117,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   drawn.add(SceneFeature::emitters);
   drawn.add(SceneFeature::medium);  // with the sh methods (render)
   const SceneFeatureSet scene_features = derive_scene_features(scene);
-  drawn.add(SceneFeature::portals);  // with the sh methods (render), not in a medium
+  drawn.add(SceneFeature::portals);  // with the sh methods (render), in a medium too
   if (options.shadows && scene_features.has(SceneFeature::shadows)) {
     // Shadows with sh, sh-legendre and mc (draws_shadows); not yet combined with the other effects
     // (the residual's integrand has no transmittance, emission profile or environment).
@@ -105,13 +133,12 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     for (const PolygonLight& light : scene.lights)
       emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));
   const bool portals = plan_.features.has(SceneFeature::portals);
-  if (portals && plan_.features.has(SceneFeature::medium))
-    throw NotImplementedYet("the scene calls for portals in a medium: not implemented yet in the OpenGL deferred renderer");
   // The environment-projection pass (portal_render_data.h): once, before any GL work.
   PortalEnvironments environments;
   std::vector<float> environment_weights;
   if (portals) {
     emission_order_ = std::max(emission_order_, options.environment_order);
+    environment_order_ = options.environment_order;
     environments = load_portal_environments(scene);
     environment_weights = environment_lobe_weight_texels(environments, options.environment_order);
   }
@@ -313,6 +340,7 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
   if (shadow_bvh_buffers_[0]) gl.DeleteBuffers(2, shadow_bvh_buffers_);
   for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
+  for (const auto& [order, buffer] : portal_phase_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
   if (portal_buffer_) gl.DeleteBuffers(1, &portal_buffer_);
   if (environment_weight_buffer_) gl.DeleteBuffers(1, &environment_weight_buffer_);
   if (empty_vertex_array_) gl.DeleteVertexArrays(1, &empty_vertex_array_);
@@ -369,20 +397,9 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
       const int band = static_cast<int>(std::sqrt(static_cast<double>(entry.result)) + 1e-9);
       if (entry.result < band * (band + 1)) continue;
       ++kept;
-      const float value = static_cast<float>(entry.value);
-      std::int32_t value_bits;
-      std::memcpy(&value_bits, &value, sizeof value_bits);
-      words.insert(words.end(), {entry.result, entry.first, entry.second, value_bits});
+      words.insert(words.end(), {entry.result, entry.first, entry.second, float_bits(static_cast<float>(entry.value))});
     }
-    if (words.empty()) words.resize(4, 0);
-    const gpu::GlFunctions& gl = context_->gl();
-    unsigned buffer = 0;
-    gl.GenBuffers(1, &buffer);
-    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
-    gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words.size() * sizeof(std::int32_t)), words.data(),
-                  GL_STATIC_DRAW);
-    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    triple_product_buffers_[order] = {buffer, kept};
+    triple_product_buffers_[order] = {static_storage_buffer(context_->gl(), std::move(words)), kept};
   }
   return program;
 }
@@ -392,18 +409,39 @@ unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, 
   if (const auto found = ray_march_programs_.find(key); found != ray_march_programs_.end()) return found->second;
   const auto start = std::chrono::steady_clock::now();
   std::string error;
-  // The small-polygon rule's budget on a CPU driver is shared by steps x lights integrations.
-  const int integrations = std::max(1, steps * static_cast<int>(scene_.lights.size()));
+  // The small-polygon rule's budget on a CPU driver is shared by steps x (lights + portals)
+  // integrations.
+  const int integrations = std::max(1, steps * static_cast<int>(scene_.lights.size() + scene_.portals.size()));
   const unsigned program = context_->build_program(
       {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
-       {GL_FRAGMENT_SHADER,
-        ray_march_shader_source(method, order, gpu::driver_defines(context_->description(), integrations))}},
+       {GL_FRAGMENT_SHADER, ray_march_shader_source(method, order, gpu::driver_defines(context_->description(), integrations),
+                                                    environment_order_)}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the ray-march shader (") + shading_method_name(method) + ", order " +
                              std::to_string(order) + "): " + error);
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ray_march_programs_.emplace(key, program);
+  if (environment_order_ > 0 && !portal_phase_product_buffers_.count(order)) {
+    // H(k, j) = sum_(l < order) c_l G(l(l+1), k, j), k < (order + M - 1)^2 (the portal's basis
+    // integrals), j < M^2 (the environment): ray_march.frag's std430 PortalPhaseProduct (int, int,
+    // float, int). c_l: the phase lobe's SH coefficients (shclip/zonal_lobes.h), in double.
+    const int environment = environment_order_;
+    std::vector<double> lobe(static_cast<std::size_t>(order));
+    zonal_lobe_coefficients(phase_lobe_shape(*scene_.medium), order, lobe.data());
+    std::map<std::pair<int, int>, double> sums;
+    for (const SphericalHarmonicTripleProduct& entry :
+         spherical_harmonic_triple_products(order, order + environment - 1, environment)) {
+      const int band = static_cast<int>(std::sqrt(static_cast<double>(entry.result)) + 1e-9);
+      if (entry.result != band * (band + 1)) continue;  // only the zonal (m = 0) results
+      sums[{entry.first, entry.second}] += lobe[static_cast<std::size_t>(band)] * entry.value;
+    }
+    std::vector<std::int32_t> words;
+    for (const auto& [indices, value] : sums)
+      words.insert(words.end(), {indices.first, indices.second, float_bits(static_cast<float>(value)), 0});
+    const int count = static_cast<int>(words.size() / 4);
+    portal_phase_product_buffers_[order] = {static_storage_buffer(context_->gl(), std::move(words)), count};
+  }
   return program;
 }
 
@@ -448,6 +486,13 @@ void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps) 
   gl.BindTexture(GL_TEXTURE_2D, radiance_texture_);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
+  if (const auto found = portal_phase_product_buffers_.find(order); found != portal_phase_product_buffers_.end()) {
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, portal_buffer_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, environment_weight_buffer_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, found->second.first);
+    gl.Uniform1i(location("portal_count"), static_cast<GLint>(scene_.portals.size()));
+    gl.Uniform1i(location("portal_phase_product_count"), found->second.second);
+  }
   gl.BindVertexArray(empty_vertex_array_);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindVertexArray(0);
@@ -642,8 +687,12 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     int max_vertices = 3;
     for (const PolygonLight& light : scene_.lights)
       max_vertices = std::max(max_vertices, static_cast<int>(light.vertices.size()));
-    march_steps = medium_march_steps_for_driver(medium_march_steps_, static_cast<int>(scene_.lights.size()),
-                                                max_vertices, order, gpu::is_cpu_driver(context_->description()));
+    for (const PolygonPortal& portal : scene_.portals)
+      max_vertices = std::max(max_vertices, static_cast<int>(portal.vertices.size()));
+    march_steps = medium_march_steps_for_driver(
+        medium_march_steps_, static_cast<int>(scene_.lights.size()), max_vertices, order,
+        gpu::is_cpu_driver(context_->description()), environment_order_ > 0 ? static_cast<int>(scene_.portals.size()) : 0,
+        order + environment_order_ - 1, method == ShadingMethod::sh);
     last_medium_march_steps_ = march_steps;
     new_variant = new_variant || !ray_march_programs_.count({method, order, march_steps});
     march_program = ray_march_program(method, order, march_steps, result.compile_seconds);

@@ -56,9 +56,15 @@ inline constexpr int kDefaultMediumMarchSteps = 64;
 
 // The steps a render takes: `requested`, and on a CPU driver (whose loop counter stops every loop
 // of an invocation after 65535 iterations, glsl/README.md) at most as many as keep the march's
-// estimated loop iterations, light_count x (max_vertices x (order + 10) + 2 order + 32) a step, within
-// half of it (the other half is the small-polygon rule's budget); at least 1.
-int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver);
+// estimated loop iterations, light_count x (max_vertices x (order + 10) + 2 order + 32) a step, plus
+// for the portals (their projection at portal_order P and the product's sum) portal_count x
+// (max_vertices x (P + 10) + P^2 + 32), or with the ZHF projection (sh: 2P - 1 lobe directions)
+// portal_count x ((2P - 1) (max_vertices x (P + 6) + P + 4) + P^2 + 32), within half of it (the
+// other half is the small-polygon rule's budget); at least 1. (The ZHF estimate is an upper guess:
+// on portal_fog_room at orders 4 and 3, 64 steps gave sh a background error of 0.23 against
+// sh-legendre's 0.0023, the loop counter exhausted; 40 steps, what it now allows, 0.0025.)
+int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
+                                  int portal_count = 0, int portal_order = 0, bool zhf_projection = false);
 
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
@@ -198,6 +204,9 @@ class GlDeferredRenderer {
   // Portals (plan_ has portals; portal_render_data.h): the portals and the environments' lobe
   // weights; emission_order_ is then at least the environment order.
   unsigned portal_buffer_ = 0, environment_weight_buffer_ = 0;
+  int environment_order_ = 0;  // the lobe weights' order M (0: no portals)
+  // Portals in a medium: per phase order the ray march's table H (ray_march.frag) and its length.
+  std::map<int, std::pair<unsigned, int>> portal_phase_product_buffers_;
   // Shadows (plan_ has shadows): the occluders' BVH (shaders/lighting_shadows.glsl, bindings 6, 7).
   unsigned shadow_bvh_buffers_[2] = {0, 0};
   int shadow_bvh_node_count_ = 0;

@@ -50,6 +50,13 @@ TEST(GlDeferredRendererMedium, MarchStepsOnCpuDriversStayWithinTheLoopBudget) {
   EXPECT_EQ(medium_march_steps_for_driver(64, 7, 8, 16, true), 17);
   EXPECT_EQ(medium_march_steps_for_driver(64, 1000, 8, 16, true), 1);
   EXPECT_EQ(medium_march_steps_for_driver(5000, 0, 8, 16, true), 5000);
+  // With portals (their projection at order P = 6, quads): one light and one portal, 96 + 132
+  // iterations a step with the Legendre projection (143 steps fit), 96 + 706 with ZHF's (40).
+  EXPECT_EQ(medium_march_steps_for_driver(64, 1, 4, 4, true, 1, 6, false), 64);
+  EXPECT_EQ(medium_march_steps_for_driver(200, 1, 4, 4, true, 1, 6, false), 143);
+  EXPECT_EQ(medium_march_steps_for_driver(64, 1, 4, 4, true, 1, 6, true), 40);
+  EXPECT_EQ(medium_march_steps_for_driver(64, 0, 4, 4, true, 1, 6, true), 46);
+  EXPECT_EQ(medium_march_steps_for_driver(64, 0, 4, 4, false, 1, 6, true), 64);
 }
 
 // sh-legendre at order 8 against the reference: the floor, the background (in-scattering only)

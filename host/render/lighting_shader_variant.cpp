@@ -39,11 +39,17 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
                                    lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order));
 }
 
-std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines) {
+std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines,
+                                    int environment_order) {
   const std::string integrator =
       method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n";
+  const std::string portals = environment_order > 0 ? "#define SHCLIP_FEATURE_PORTALS\n#define SHCLIP_EMISSION_ORDER " +
+                                                          std::to_string(environment_order) + "\n"
+                                                    : std::string();
+  const int max_order = environment_order > 0 ? order + environment_order - 1 : order;
   return gpu::insert_after_version(gpu::kRenderRayMarchFragmentSource,
-                                   "#define SHCLIP_MAX_ORDER " + std::to_string(order) + "\n" + integrator + driver_defines);
+                                   "#define SHCLIP_PHASE_ORDER " + std::to_string(order) + "\n#define SHCLIP_MAX_ORDER " +
+                                       std::to_string(max_order) + "\n" + portals + integrator + driver_defines);
 }
 
 }  // namespace shclip::host

@@ -19,10 +19,6 @@ namespace shclip::host {
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
                                     const RenderPlan& plan, int emission_order = 1);
 
-// The ray-march pass's fragment shader (shaders/ray_march.frag, a scene with a medium) for an SH
-// method: the phase lobe integrated at `order` (SHCLIP_MAX_ORDER), with sh's integrator (ZHF) or
-// sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget).
-std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines);
 
 // shaders/lighting.frag (includes resolved) with lighting_shader_defines after its #version line:
 // the exact text GlDeferredRenderer compiles.
@@ -30,8 +26,11 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
                                    const RenderPlan& plan, int emission_order = 1);
 
 // The ray-march pass's fragment shader (shaders/ray_march.frag, a scene with a medium) for an SH
-// method: the phase lobe integrated at `order` (SHCLIP_MAX_ORDER), with sh's integrator (ZHF) or
-// sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget).
-std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines);
+// method: the phase lobe integrated at `order` (SHCLIP_PHASE_ORDER), with sh's integrator (ZHF) or
+// sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget). environment_order
+// M > 0: a scene with portals (SHCLIP_FEATURE_PORTALS, SHCLIP_EMISSION_ORDER M, the portals
+// projected at SHCLIP_MAX_ORDER = order + M - 1); 0: none (SHCLIP_MAX_ORDER = order).
+std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines,
+                                    int environment_order = 0);
 
 }  // namespace shclip::host

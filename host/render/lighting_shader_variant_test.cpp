@@ -166,6 +166,19 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
   const Preprocessed march_preprocessed = preprocess(march);
   ASSERT_EQ(march_preprocessed.exit_code, 0) << march_preprocessed.output;
   EXPECT_TRUE(contains(march_preprocessed.output, "shclip_single_lobe_zonal_integrals(polygon, direction"));
+  EXPECT_FALSE(contains(march_preprocessed.output, "portal_inscattering"));
+  // Portals in the medium: the march's portal term (the polygon at order 5 + 3 - 1), and the
+  // lighting pass's portal term attenuated from the portal's centre (sh methods).
+  const std::string portal_march = ray_march_shader_source(ShadingMethod::sh, 5, "", 3);
+  EXPECT_TRUE(contains(portal_march, "#define SHCLIP_PHASE_ORDER 5\n#define SHCLIP_MAX_ORDER 7\n"));
+  const Preprocessed portal_march_preprocessed = preprocess(portal_march);
+  ASSERT_EQ(portal_march_preprocessed.exit_code, 0) << portal_march_preprocessed.output;
+  EXPECT_TRUE(contains(portal_march_preprocessed.output, "portal_inscattering(portal, x, frame, product)"));
+  const RenderPlan portal_medium = make_render_plan(SceneFeatureSet{SceneFeature::portals, SceneFeature::medium});
+  const Preprocessed portal_lighting =
+      preprocess(lighting_shader_source(ShadingMethod::sh_legendre, 3, kBrdfShDefines, portal_medium, 3));
+  ASSERT_EQ(portal_lighting.exit_code, 0) << portal_lighting.output;
+  EXPECT_TRUE(contains(portal_lighting.output, "radiance += medium_portal_transmittance(portal, "));
   // Without polygon lights the light loop is left out.
   const Preprocessed no_lights = preprocess(lighting_shader_source(ShadingMethod::ltc, 0, "", make_render_plan({})));
   ASSERT_EQ(no_lights.exit_code, 0) << no_lights.output;

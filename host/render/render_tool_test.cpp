@@ -376,5 +376,33 @@ TEST_F(RenderTool, RendersTheFogScene) {
   EXPECT_FALSE(fs::exists(path("x.exr")));
 }
 
+// The combined scene (issue 7: a portal window, fog and an occluder, with a quad light): its
+// features; with shadows on (the default) sh and mc reject it before any GL work, as shadows are
+// not combined with a medium or portals yet (--shadows off draws it: gl_deferred_renderer_portal_fog_test
+// against the reference); ltc, arvo and the Vulkan backend reject its medium.
+TEST_F(RenderTool, RejectsTheCombinedSceneWithShadowsAndItsEffectsElsewhere) {
+  const std::string room = std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_fog_room.gltf";
+  const ToolRun features = run("--features '" + room + "'");
+  EXPECT_EQ(features.out, "polygon-lights\nportals\nmedium\nshadows\ndiffuse\nglossy\n") << features.err;
+  for (const char* method : {"sh", "sh-legendre", "mc"}) {
+    const ToolRun rejected =
+        run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
+    EXPECT_EQ(rejected.exit_code, 1) << method;
+    EXPECT_NE(rejected.err.find("the scene calls for shadows and medium: not implemented yet together"),
+              std::string::npos)
+        << method << ": " << rejected.err;
+  }
+  for (const char* method : {"ltc", "arvo"}) {
+    const ToolRun rejected =
+        run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
+    EXPECT_EQ(rejected.exit_code, 1) << method;
+    EXPECT_NE(rejected.err.find("not implemented yet"), std::string::npos) << method << ": " << rejected.err;
+  }
+  const ToolRun vulkan = run("'" + room + "' --size 8x4 --backend vulkan --method sh --out '" + path("x.exr") + "'");
+  EXPECT_EQ(vulkan.exit_code, 1);
+  EXPECT_NE(vulkan.err.find("not implemented yet in the Vulkan deferred renderer"), std::string::npos) << vulkan.err;
+  EXPECT_FALSE(fs::exists(path("x.exr")));
+}
+
 }  // namespace
 }  // namespace shclip::host

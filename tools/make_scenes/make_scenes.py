@@ -23,6 +23,11 @@ Scenes (world y up, metres; every light's vertices are given in its node's local
   portal_window.gltf   diffuse_quad's floor lit only by the sky (assets/environments/sky.exr) through
                        a 1.2 m x 1.2 m skylight portal 1.5 m up, facing down (SHCLIP_portal; features:
                        portals, diffuse).
+  portal_fog_room.gltf the effects combined (issue 7): a matte floor in Henyey-Greenstein fog
+                       (extinction 0.2 / m, albedo 0.8, g = 0.3), lit by a 0.8 m x 0.8 m quad light
+                       and by the sky through a 1.2 m x 1.2 m skylight portal, both 2 m up and facing
+                       down, with a sphere (radius 0.35 m) under the skylight that shadows the floor
+                       (features: polygon-lights, portals, medium, shadows, diffuse, glossy).
 
 Python 3 standard library only. Coordinates are rounded to 6 decimals before they are stored, so
 the files do not depend on the last bit of the platform's sin and cos.
@@ -441,6 +446,27 @@ def portal_window():
     return writer.text()
 
 
+def portal_fog_room():
+    """The combined scene: polygon light + portal window + fog + an occluder (portal_fog_room.gltf)."""
+    writer = GltfWriter()
+    writer.gltf["extensionsUsed"].extend([PORTAL_EXTENSION, "SHCLIP_medium"])
+    writer.gltf["extensions"] = {"SHCLIP_medium": {"extinction": 0.2, "albedo": [0.8, 0.8, 0.8],
+                                                   "phase": {"type": "henyey-greenstein", "g": 0.3}}}
+    writer.add_geometry("plane", quad_mesh([-3.0, 0.0, 3.0], [6.0, 0.0, 0.0], [0.0, 0.0, -6.0]))
+    writer.add_mesh_node("floor", "plane", writer.add_material("matte", (0.7, 0.7, 0.7), 0.0, 1.0))
+    writer.add_geometry("sphere", unit_sphere_mesh())
+    writer.add_mesh_node("occluder", "sphere", writer.add_material("occluder", (0.6, 0.5, 0.4), 0.0, 0.5),
+                         translation=[0.8, 0.6, 0.0], scale_factor=0.35)
+    # Both facing down (counter-clockwise seen from below): the floor looks up at them.
+    quad = [[-0.4, 0.0, -0.4], [0.4, 0.0, -0.4], [0.4, 0.0, 0.4], [-0.4, 0.0, 0.4]]
+    window = [[-0.6, 0.0, -0.6], [0.6, 0.0, -0.6], [0.6, 0.0, 0.6], [-0.6, 0.0, 0.6]]
+    assert newell_normal(quad)[1] < 0 and newell_normal(window)[1] < 0
+    writer.add_light("quad_light", quad, [4.0, 4.0, 4.0], translation=[-1.2, 2.0, 0.0])
+    writer.add_portal("skylight", window, "../environments/sky.exr", translation=[0.8, 2.0, 0.0])
+    writer.add_camera([0.0, 1.3, 4.5], [0.0, 0.7, 0.0], 50.0)
+    return writer.text()
+
+
 SCENES = {
     "room_spheres.gltf": room_spheres,
     "polygon_lights.gltf": polygon_lights,
@@ -448,6 +474,7 @@ SCENES = {
     "diffuse_quad.gltf": diffuse_quad,
     "fog_quad.gltf": fog_quad,
     "portal_window.gltf": portal_window,
+    "portal_fog_room.gltf": portal_fog_room,
 }
 
 

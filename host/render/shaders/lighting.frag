@@ -43,7 +43,9 @@
 //                                  with both) and SHCLIP_MAX_ORDER = N + M - 1: the environment's SH
 //                                  vector rotated into the shading frame, multiplied with the BRDF
 //                                  by the triple-product table and integrated over each portal
-//                                  (unshadowed: the renderer rejects portals with shadows)
+//                                  (unshadowed: the renderer rejects portals with shadows); with
+//                                  SHCLIP_FEATURE_MEDIUM each portal's share is attenuated as a
+//                                  light's, at the portal's vertex mean
 //   SHCLIP_FEATURE_SHADOWS         shadows (OpenGL; sh, sh-legendre, mc): shadow rays against the
 //                                  scene's BVH (shaders/lighting_shadows.glsl). mc multiplies each
 //                                  sample by its visibility; the sh methods add to each light's SH
@@ -345,6 +347,17 @@ vec3 light_contribution(int light, SurfacePoint point) {
 
 #if defined(SHCLIP_FEATURE_PORTALS)
 #include "portal_lighting.glsl"
+#if defined(SHCLIP_FEATURE_MEDIUM)
+// The portal's transmittance to a point, taken at the polygon's centre (its vertex mean), as a
+// light's (the environment is the radiance arriving at the portal).
+float medium_portal_transmittance(int portal, vec3 position) {
+  vec3 centre = vec3(0.0);
+  int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  for (int k = 0; k < count; ++k) centre += render_portals[portal].vertices[k].xyz;
+  centre /= float(max(count, 1));
+  return exp(-medium_extinction * length(position - centre));
+}
+#endif
 #endif
 
 void main() {
@@ -374,7 +387,12 @@ void main() {
 #endif
 #endif
 #if defined(SHCLIP_FEATURE_PORTALS)
+#if defined(SHCLIP_FEATURE_MEDIUM)
+    for (int portal = 0; portal < portal_count; ++portal)
+      radiance += medium_portal_transmittance(portal, point.position) * portal_contribution(portal, point);
+#else
     for (int portal = 0; portal < portal_count; ++portal) radiance += portal_contribution(portal, point);
+#endif
 #endif
 #if defined(SHCLIP_RENDER_PROGRESSIVE)
     // The running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1). Emitter and background

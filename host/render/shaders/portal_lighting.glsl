@@ -22,43 +22,7 @@
 #ifndef SHCLIP_RENDER_PORTAL_LIGHTING
 #define SHCLIP_RENDER_PORTAL_LIGHTING
 
-#define SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT (SHCLIP_EMISSION_ORDER * SHCLIP_EMISSION_ORDER)
-
-// One portal, std430 (144 bytes; GlDeferredRenderer packs the same layout): world-space vertices
-// counter-clockwise seen from the front, and which environment it shows.
-struct RenderPortal {
-  vec4 vertices[8];
-  int vertex_count;
-  int environment;
-  int padding0;
-  int padding1;
-};
-layout(std430, binding = 4) readonly buffer RenderPortals {
-  RenderPortal render_portals[];
-};
-// Per environment, SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT lobe weights beta_(l, d) (rgb) at
-// l^2 + d (environment_lobe_weights).
-layout(std430, binding = 5) readonly buffer EnvironmentLobeWeights {
-  vec4 environment_lobe_weights[];
-};
-uniform int portal_count;
-
-// The environment's SH vector in the point's shading frame, per channel (step 1 above).
-void environment_in_shading_frame(int environment, ShclipShadingFrame frame,
-                                  out vec3 coefficients[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT]) {
-  for (int k = 0; k < SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT; ++k) coefficients[k] = vec3(0.0);
-  int base = environment * SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT;
-  float basis[SHCLIP_MAX_COEFFICIENT_COUNT];
-  for (int d = 0; d < 2 * SHCLIP_EMISSION_ORDER - 1; ++d) {
-    shclip_evaluate_spherical_harmonics(SHCLIP_EMISSION_ORDER, shclip_to_shading_frame(frame, shclip_zonal_lobe_direction(d)),
-                                        basis);
-    // Band l uses the directions d < 2l + 1.
-    for (int l = (d + 1) / 2; l < SHCLIP_EMISSION_ORDER; ++l) {
-      vec3 weight = environment_lobe_weights[base + l * l + d].rgb;
-      for (int m = -l; m <= l; ++m) coefficients[l * (l + 1) + m] += weight * basis[l * (l + 1) + m];
-    }
-  }
-}
+#include "portal_environment.glsl"
 
 // The outgoing radiance towards the viewer from the environment through one portal (unshadowed).
 vec3 portal_contribution(int portal, SurfacePoint point) {

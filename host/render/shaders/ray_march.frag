@@ -10,14 +10,40 @@
 //            the polygon about the eye ray's direction d: shclip_single_lobe_zonal_integrals),
 // midpoint rule: medium_march_steps equal steps, s_i = (i + 1/2) ds from the segment's start a,
 // deterministic. Sidedness as for surfaces (shclip_apply_light_sidedness).
-// The host inserts after the version line: SHCLIP_MAX_ORDER (the order of the phase lobe),
-// SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, and a CPU driver's loop budget.
+// Portals (SHCLIP_FEATURE_PORTALS; Eq. 16, with the portal's transmittance at its centre c_P):
+//   sum_i sigma_s T(s_i) sum_portals T(|x_i - c_P|) Phi_P(x_i) ds,
+//   Phi_P(x) = integral over the portal seen from x of p(w . d) L_env(w) dw = sum_k u_k p_k(x),
+// in the frame F of the eye ray (z = d): e the environment's order-M SH vector in F (its lobe
+// weights rotated, portal_environment.glsl; once per pixel and portal, d being fixed along the
+// ray), u_k = sum_(i, j) H(k, j) e_j with H(k, j) = sum_(l < N) c_l G(l(l+1), k, j) (the host's
+// table, binding 6: the product of the zonal phase lobe's order-N vector and the environment,
+// exact to order N + M - 1), and p(x) the portal's basis integrals in F at order N + M - 1
+// (per step). One-sided: nothing from behind the portal's plane.
+// The host inserts after the version line: SHCLIP_PHASE_ORDER N (the order of the phase lobe) and
+// SHCLIP_MAX_ORDER (N, or N + M - 1 with portals, with SHCLIP_EMISSION_ORDER M and
+// SHCLIP_FEATURE_PORTALS), SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, and a CPU driver's
+// loop budget.
 // Loops run to uniform bounds with straight-line bodies (glsl/README.md).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
 #define SHCLIP_MAX_POLYGON_VERTICES 8
 #include "shclip/shclip.glsl"
+#if defined(SHCLIP_FEATURE_PORTALS)
+#include "shclip/ggx_brdf.glsl"  // ShclipShadingFrame
+#include "portal_environment.glsl"
+// H(k, j) above, std430: (k, j, value, unused).
+struct PortalPhaseProduct {
+  int polygon_index;
+  int environment_index;
+  float value;
+  int padding;
+};
+layout(std430, binding = 6) readonly buffer PortalPhaseProducts {
+  PortalPhaseProduct portal_phase_products[];
+};
+uniform int portal_phase_product_count;
+#endif
 
 // One light, std430: lighting.frag's struct RenderLight (GlDeferredRenderer packs it).
 struct RenderLight {
@@ -45,7 +71,7 @@ uniform vec3 medium_scattering;        // sigma_s = albedo sigma_t, per channel
 uniform vec3 medium_region_lower;
 uniform vec3 medium_region_upper;
 uniform int medium_march_steps;
-uniform float phase_weights[SHCLIP_MAX_ORDER];  // w_l above
+uniform float phase_weights[SHCLIP_PHASE_ORDER];  // w_l above
 
 layout(location = 0) out vec4 color;
 
@@ -80,12 +106,45 @@ vec3 light_inscattering(int light, vec3 x, vec3 direction) {
   centre /= float(max(count, 1));
   ShclipPolygon polygon = shclip_make_polygon(directions, count);
   float zonal[SHCLIP_MAX_ORDER];
-  shclip_single_lobe_zonal_integrals(polygon, direction, SHCLIP_MAX_ORDER, zonal);
+  shclip_single_lobe_zonal_integrals(polygon, direction, SHCLIP_PHASE_ORDER, zonal);
   float phase = 0.0;
-  for (int l = 0; l < SHCLIP_MAX_ORDER; ++l) phase += phase_weights[l] * zonal[l];
+  for (int l = 0; l < SHCLIP_PHASE_ORDER; ++l) phase += phase_weights[l] * zonal[l];
   phase = shclip_apply_light_sidedness(phase, shclip_polygon_solid_angle(polygon), render_lights[light].two_sided != 0);
   return render_lights[light].radiance.rgb * (exp(-medium_extinction * length(x - centre)) * phase);
 }
+
+#if defined(SHCLIP_FEATURE_PORTALS)
+// u above for one portal, per channel, in the eye ray's frame.
+void portal_phase_environment(int portal, ShclipShadingFrame frame, out vec3 product[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  vec3 environment[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT];
+  environment_in_shading_frame(render_portals[portal].environment, frame, environment);
+  for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) product[k] = vec3(0.0);
+  for (int t = 0; t < portal_phase_product_count; ++t) {
+    PortalPhaseProduct entry = portal_phase_products[t];
+    product[entry.polygon_index] += entry.value * environment[entry.environment_index];
+  }
+}
+
+// T(|x - c_P|) Phi_P(x) for one portal, per channel, given its u.
+vec3 portal_inscattering(int portal, vec3 x, ShclipShadingFrame frame, vec3 product[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  vec3 centre = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    directions[k] = shclip_to_shading_frame(frame, render_portals[portal].vertices[k].xyz - x);
+    centre += render_portals[portal].vertices[k].xyz;
+  }
+  centre /= float(max(count, 1));
+  ShclipPolygon polygon = shclip_make_polygon(directions, count);
+  float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
+  shclip_project_polygon_onto_spherical_harmonics(polygon, SHCLIP_MAX_ORDER, basis_integrals);
+  vec3 phase = vec3(0.0);
+  for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) phase += basis_integrals[k] * product[k];
+  // One-sided: 1 in front of the portal, 0 behind it (shclip_apply_light_sidedness's rule).
+  float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), false);
+  return (facing * exp(-medium_extinction * length(x - centre))) * phase;
+}
+#endif
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -109,5 +168,18 @@ void main() {
     for (int light = 0; light < light_count; ++light) at_step += light_inscattering(light, x, direction);
     scattered += exp(-medium_extinction * s) * step_length * at_step;
   }
+#if defined(SHCLIP_FEATURE_PORTALS)
+  // The eye ray's frame (z = d; the tangent from the world axis least aligned with d).
+  ShclipShadingFrame frame = shclip_make_shading_frame(direction, direction);
+  for (int portal = 0; portal < portal_count; ++portal) {
+    vec3 product[SHCLIP_MAX_COEFFICIENT_COUNT];
+    portal_phase_environment(portal, frame, product);
+    for (int i = 0; i < medium_march_steps; ++i) {
+      float s = (float(i) + 0.5) * step_length;
+      vec3 x = camera_position + (segment.x + s) * direction;
+      scattered += (exp(-medium_extinction * s) * step_length) * portal_inscattering(portal, x, frame, product);
+    }
+  }
+#endif
   color = vec4(exp(-medium_extinction * length_inside) * lit + medium_scattering * scattered, 1.0);
 }

@@ -1,0 +1,53 @@
+// shclip-render: the portals and their environments' SH vectors, shared by the lighting pass
+// (portal_lighting.glsl) and the ray-march pass (ray_march.frag) under SHCLIP_FEATURE_PORTALS.
+// Needs SHCLIP_EMISSION_ORDER M (the environment's SH order), the library (shclip.glsl) and
+// ShclipShadingFrame (ggx_brdf.glsl).
+//
+// environment_in_shading_frame: the environment's order-M SH vector in a frame F (z = the frame's
+// normal), from its zonal lobe weights beta (host/environment/environment_projection.h, computed
+// once at load): the map L is in world coordinates, and L(F s) for a frame direction s (F: the
+// frame's axes as columns) has band-l coefficients sum_d beta_(l, d) y_l(F^T w_d), w_d the
+// library's lobe directions (ZHF, Nowrouzezahrai et al. 2012): 2M - 1 SH evaluations and
+// sum_l (2l+1)^2 = M (4 M^2 - 1) / 3 multiply-adds per channel.
+#ifndef SHCLIP_RENDER_PORTAL_ENVIRONMENT
+#define SHCLIP_RENDER_PORTAL_ENVIRONMENT
+
+#define SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT (SHCLIP_EMISSION_ORDER * SHCLIP_EMISSION_ORDER)
+
+// One portal, std430 (144 bytes; GlDeferredRenderer packs the same layout): world-space vertices
+// counter-clockwise seen from the front, and which environment it shows.
+struct RenderPortal {
+  vec4 vertices[8];
+  int vertex_count;
+  int environment;
+  int padding0;
+  int padding1;
+};
+layout(std430, binding = 4) readonly buffer RenderPortals {
+  RenderPortal render_portals[];
+};
+// Per environment, SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT lobe weights beta_(l, d) (rgb) at
+// l^2 + d (environment_lobe_weights).
+layout(std430, binding = 5) readonly buffer EnvironmentLobeWeights {
+  vec4 environment_lobe_weights[];
+};
+uniform int portal_count;
+
+// The environment's SH vector in the frame, per channel (above).
+void environment_in_shading_frame(int environment, ShclipShadingFrame frame,
+                                  out vec3 coefficients[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT]) {
+  for (int k = 0; k < SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT; ++k) coefficients[k] = vec3(0.0);
+  int base = environment * SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT;
+  float basis[SHCLIP_MAX_COEFFICIENT_COUNT];
+  for (int d = 0; d < 2 * SHCLIP_EMISSION_ORDER - 1; ++d) {
+    shclip_evaluate_spherical_harmonics(SHCLIP_EMISSION_ORDER, shclip_to_shading_frame(frame, shclip_zonal_lobe_direction(d)),
+                                        basis);
+    // Band l uses the directions d < 2l + 1.
+    for (int l = (d + 1) / 2; l < SHCLIP_EMISSION_ORDER; ++l) {
+      vec3 weight = environment_lobe_weights[base + l * l + d].rgb;
+      for (int m = -l; m <= l; ++m) coefficients[l * (l + 1) + m] += weight * basis[l * (l + 1) + m];
+    }
+  }
+}
+
+#endif  // SHCLIP_RENDER_PORTAL_ENVIRONMENT
