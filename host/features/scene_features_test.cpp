@@ -46,6 +46,9 @@ TEST(SceneFeatures, AssetScenes) {
   EXPECT_EQ(features_of("emitter_panel.gltf"), "emitters\ndiffuse\n");
   // diffuse_quad with a board between the light and the floor.
   EXPECT_EQ(features_of("shadow_board.gltf"), "polygon-lights\nshadows\ndiffuse\n");
+  // The effects combined: a quad light and a skylight portal over a matte floor in fog, a sphere
+  // (roughness 0.5) under the skylight that shadows the floor.
+  EXPECT_EQ(features_of("portal_fog_room.gltf"), "polygon-lights\nportals\nmedium\nshadows\ndiffuse\nglossy\n");
 }
 
 TEST(SceneFeatures, EffectsMarkedInTheScene) {

@@ -28,6 +28,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gl_deferred_renderer.h"
@@ -51,13 +52,16 @@ struct GoldenCase {
   ShadingMethod method;
   int order = kShOrder;  // the sh methods'
   bool shadows = false;  // GlDeferredRendererOptions::shadows (the sh methods by control variates, mc)
+  int environment_order = kDefaultEnvironmentOrder;  // GlDeferredRendererOptions::environment_order
 };
 
 // Every asset scene with every method that draws it. The scenes of issue 7's effects (a medium,
 // portals, band-limited emitters: the sh methods only) with sh-legendre at the order their own
 // tests use (gl_deferred_renderer_{medium,portal,emitter}_test), so that a run of the whole suite
 // compiles those variants once (Mesa's shader cache); shadow_board also shadowed, by control
-// variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc.
+// variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc; portal_fog_room (the
+// effects combined, unshadowed: shadows do not combine with a medium yet) as
+// gl_deferred_renderer_portal_fog_test draws it (order 4, environment order 3).
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
   for (const char* scene : {"room_spheres", "polygon_lights", "glossy_plane", "diffuse_quad", "shadow_board"})
@@ -69,6 +73,7 @@ std::vector<GoldenCase> golden_cases() {
   cases.push_back({"fog_quad", ShadingMethod::sh_legendre, 8});
   cases.push_back({"portal_window", ShadingMethod::sh_legendre, 6});
   cases.push_back({"emitter_panel", ShadingMethod::sh_legendre, 6});
+  cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, false, 3});
   return cases;
 }
 
@@ -84,26 +89,27 @@ bool regenerating() {
   return value && std::string(value) == "1";
 }
 
-// One scene and renderer per scene file and shadow setting, made on first use.
+// One scene and renderer per scene file, shadow setting and environment order, made on first use.
 struct SceneRenderer {
   Scene scene;
   std::unique_ptr<GlDeferredRenderer> renderer;
 };
-SceneRenderer& scene_renderer(const std::string& name, bool shadows) {
-  static std::map<std::pair<std::string, bool>, std::unique_ptr<SceneRenderer>> renderers;
-  std::unique_ptr<SceneRenderer>& entry = renderers[{name, shadows}];
+SceneRenderer& scene_renderer(const std::string& name, bool shadows, int environment_order) {
+  static std::map<std::tuple<std::string, bool, int>, std::unique_ptr<SceneRenderer>> renderers;
+  std::unique_ptr<SceneRenderer>& entry = renderers[{name, shadows, environment_order}];
   if (!entry) {
     entry = std::make_unique<SceneRenderer>();
     entry->scene = load_gltf_scene(std::string(SHCLIP_SCENES_DIRECTORY) + "/" + name + ".gltf").scene;
     GlDeferredRendererOptions options;
     options.shadows = shadows;
+    options.environment_order = environment_order;
     entry->renderer = std::make_unique<GlDeferredRenderer>(entry->scene, kWidth, kHeight, options);
   }
   return *entry;
 }
 
 RgbImage render(const GoldenCase& c) {
-  GlDeferredRenderer& renderer = *scene_renderer(c.scene, c.shadows).renderer;
+  GlDeferredRenderer& renderer = *scene_renderer(c.scene, c.shadows, c.environment_order).renderer;
   const int frames = renderer.draws_shadows(c.method) || c.method == ShadingMethod::mc ? kMonteCarloFrames : 1;
   return renderer.render(c.method, c.order, frames).radiance;
 }
