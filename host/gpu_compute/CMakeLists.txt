@@ -52,6 +52,24 @@ endforeach()
 # (measured on 2 cores, OpenGL, after the loop restructuring of glsl/: ~20 s CPU at order 8 with 8
 # vertices, ~33 s with 32, ~75 s at order 16 with 32), so the backends compile the smallest tier
 # that covers a batch, lazily (shader_tier() in shaders.cpp).
+#
+# With SHCLIP_GPU_OPTIMISE_SPIRV each module then goes through spirv-opt (Debian: spirv-tools, a
+# dependency of glslang-tools) with SHCLIP_GPU_SPIRV_OPT_FLAGS before it is embedded
+# (embed_spirv.cmake); glsl/README.md ("Writing GLSL that CPU drivers compile in reasonable time")
+# has what that does to lavapipe's compile time. Without spirv-opt the option is skipped, with a
+# message.
+option(SHCLIP_GPU_OPTIMISE_SPIRV "Run spirv-opt on the Vulkan query shaders before embedding them" OFF)
+set(SHCLIP_GPU_SPIRV_OPT_FLAGS -O CACHE STRING "spirv-opt passes for the Vulkan query shaders")
+set(SHCLIP_GPU_SPIRV_OPT "")
+if(SHCLIP_GPU_OPTIMISE_SPIRV)
+  find_program(SHCLIP_GPU_SPIRV_OPT_PROGRAM spirv-opt)
+  if(SHCLIP_GPU_SPIRV_OPT_PROGRAM)
+    set(SHCLIP_GPU_SPIRV_OPT ${SHCLIP_GPU_SPIRV_OPT_PROGRAM})
+  else()
+    message(STATUS "SHCLIP_GPU_OPTIMISE_SPIRV: spirv-opt not found (Debian: spirv-tools); the Vulkan query "
+                   "shaders are embedded as glslangValidator writes them")
+  endif()
+endif()
 set(SHCLIP_GPU_ORDER_TIERS 8 16 24)
 set(SHCLIP_GPU_VERTEX_TIERS 8 32)
 set(spirv_headers)
@@ -68,14 +86,29 @@ foreach(variant legendre zhf)
       endif()
       set(name integrate_queries_${variant}_${tier}_${vertices})
       set(header ${generated}/${name}_spv.h)
-      add_custom_command(
-        OUTPUT ${header}
-        COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1 ${defines} -I${glsl_dir}
-                --depfile ${generated}/${name}_spv.d --vn k_${name}_spv ${shader} -o ${header}
-        DEPENDS ${shader}
-        DEPFILE ${generated}/${name}_spv.d
-        COMMENT "Compiling integrate_queries.comp to SPIR-V (${variant}, order ${tier}, ${vertices} vertices)"
-        VERBATIM)
+      if(SHCLIP_GPU_SPIRV_OPT)
+        add_custom_command(
+          OUTPUT ${header}
+          COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1 ${defines} -I${glsl_dir}
+                  --depfile ${generated}/${name}_spv.d ${shader} -o ${generated}/${name}.spv
+          COMMAND ${SHCLIP_GPU_SPIRV_OPT} ${SHCLIP_GPU_SPIRV_OPT_FLAGS} --target-env=vulkan1.1
+                  ${generated}/${name}.spv -o ${generated}/${name}.optimised.spv
+          COMMAND ${CMAKE_COMMAND} -DINPUT=${generated}/${name}.optimised.spv -DOUTPUT=${header}
+                  -DNAME=k_${name}_spv -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+          DEPENDS ${shader} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+          DEPFILE ${generated}/${name}_spv.d
+          COMMENT "Compiling integrate_queries.comp to SPIR-V and optimising it (${variant}, order ${tier}, ${vertices} vertices)"
+          VERBATIM)
+      else()
+        add_custom_command(
+          OUTPUT ${header}
+          COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1 ${defines} -I${glsl_dir}
+                  --depfile ${generated}/${name}_spv.d --vn k_${name}_spv ${shader} -o ${header}
+          DEPENDS ${shader}
+          DEPFILE ${generated}/${name}_spv.d
+          COMMENT "Compiling integrate_queries.comp to SPIR-V (${variant}, order ${tier}, ${vertices} vertices)"
+          VERBATIM)
+      endif()
       list(APPEND spirv_headers ${header})
       string(APPEND spirv_includes "#include \"${name}_spv.h\"\n")
       string(APPEND spirv_table "  {${method}, ${tier}, ${vertices}, k_${name}_spv, sizeof k_${name}_spv / sizeof(uint32_t)},\n")
@@ -92,6 +125,7 @@ add_library(shclip_gpu_compute STATIC
   gl_compute.cpp
   vulkan_context.cpp
   vulkan_compute.cpp
+  vulkan_query_pipeline.cpp
   shaders.cpp
   ${generated}/integrate_queries_comp_gl_source.cpp
   ${generated}/integrate_queries_frag_gl_source.cpp
@@ -101,7 +135,7 @@ target_include_directories(shclip_gpu_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_features(shclip_gpu_compute PUBLIC cxx_std_20)
 target_compile_options(shclip_gpu_compute PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
-set_source_files_properties(vulkan_context.cpp vulkan_compute.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+set_source_files_properties(vulkan_context.cpp vulkan_compute.cpp vulkan_query_pipeline.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_compile_definitions(shclip_gpu_compute PUBLIC SHCLIP_GPU_MAX_ORDER=${SHCLIP_GPU_MAX_ORDER}
                            PRIVATE "SHCLIP_GPU_ORDER_TIERS=${tier_list}" "SHCLIP_GPU_VERTEX_TIERS=${vertex_tier_list}")
 # EGL only: GL entry points come from eglGetProcAddress (never link -lGL: toolchain.md).

@@ -11,6 +11,7 @@
 
 #include "gpu_compute.h"
 #include "vulkan_context.h"
+#include "vulkan_query_pipeline.h"
 
 namespace shclip::gpu {
 namespace {
@@ -39,10 +40,8 @@ class VulkanComputeBackend final : public ComputeBackend {
       vkDeviceWaitIdle(device_);
       for (VulkanBuffer& b : buffers_) context_->destroy(b);
       context_->destroy(commands_);
-      if (descriptor_pool_) vkDestroyDescriptorPool(device_, descriptor_pool_, nullptr);
       for (const auto& [tier, pipeline] : pipelines_) vkDestroyPipeline(device_, pipeline, nullptr);
-      if (pipeline_layout_) vkDestroyPipelineLayout(device_, pipeline_layout_, nullptr);
-      if (set_layout_) vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+      destroy(device_, layout_);
     }
   }
 
@@ -59,7 +58,7 @@ class VulkanComputeBackend final : public ComputeBackend {
     bool rebound = ensure(buffers_[0], queries.size_bytes());
     rebound |= ensure(buffers_[1], coefficients.size_bytes());
     rebound |= ensure(buffers_[2], results.size_bytes());
-    if (rebound) update_descriptors();
+    if (rebound) bind_query_buffers(device_, layout_.set, buffers_);
     std::memcpy(buffers_[0].mapped, queries.data(), queries.size_bytes());
     std::memcpy(buffers_[1].mapped, coefficients.data(), coefficients.size_bytes());
 
@@ -70,8 +69,8 @@ class VulkanComputeBackend final : public ComputeBackend {
     vkCmdPipelineBarrier(commands_.buffer, VK_PIPELINE_STAGE_HOST_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
                          &host_to_shader, 0, nullptr, 0, nullptr);
     vkCmdBindPipeline(commands_.buffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(commands_.buffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout_, 0, 1,
-                            &descriptor_set_, 0, nullptr);
+    vkCmdBindDescriptorSets(commands_.buffer, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline_layout, 0, 1,
+                            &layout_.set, 0, nullptr);
     const auto groups = static_cast<std::uint32_t>((batch.size() + kWorkgroupSize - 1) / kWorkgroupSize);
     vkCmdDispatch(commands_.buffer, groups, 1, 1);
     VkMemoryBarrier shader_to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
@@ -95,33 +94,7 @@ class VulkanComputeBackend final : public ComputeBackend {
     description_ = context_->description();
 
     method_ = method;
-    VkDescriptorSetLayoutBinding bindings[3] = {};
-    for (std::uint32_t i = 0; i < 3; ++i) {
-      bindings[i].binding = i;
-      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      bindings[i].descriptorCount = 1;
-      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-    }
-    VkDescriptorSetLayoutCreateInfo set_layout_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    set_layout_info.bindingCount = 3;
-    set_layout_info.pBindings = bindings;
-    check_vulkan(vkCreateDescriptorSetLayout(device_, &set_layout_info, nullptr, &set_layout_), "vkCreateDescriptorSetLayout");
-    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout_;
-    check_vulkan(vkCreatePipelineLayout(device_, &layout_info, nullptr, &pipeline_layout_), "vkCreatePipelineLayout");
-    VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
-    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = 1;
-    pool_info.poolSizeCount = 1;
-    pool_info.pPoolSizes = &pool_size;
-    check_vulkan(vkCreateDescriptorPool(device_, &pool_info, nullptr, &descriptor_pool_), "vkCreateDescriptorPool");
-    VkDescriptorSetAllocateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    set_info.descriptorPool = descriptor_pool_;
-    set_info.descriptorSetCount = 1;
-    set_info.pSetLayouts = &set_layout_;
-    check_vulkan(vkAllocateDescriptorSets(device_, &set_info, &descriptor_set_), "vkAllocateDescriptorSets");
-
+    create_query_layout(device_, layout_);
     commands_ = context_->create_commands();
   }
 
@@ -129,28 +102,11 @@ class VulkanComputeBackend final : public ComputeBackend {
   VkPipeline pipeline_for(ShaderTier tier) {
     if (const auto found = pipelines_.find(tier); found != pipelines_.end()) return found->second;
     const auto start = std::chrono::steady_clock::now();
-    const std::span<const std::uint32_t> spirv = vulkan_integrate_queries_spirv(method_, tier);
-    VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    module_info.codeSize = spirv.size_bytes();
-    module_info.pCode = spirv.data();
-    VkShaderModule shader = VK_NULL_HANDLE;
-    check_vulkan(vkCreateShaderModule(device_, &module_info, nullptr, &shader), "vkCreateShaderModule");
-    VkComputePipelineCreateInfo pipeline_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    pipeline_info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipeline_info.stage.module = shader;
-    pipeline_info.stage.pName = "main";
     // integrate_query.glsl's specialization constant 0: the small-polygon loop budget (CPU drivers).
     const std::int32_t budget = is_cpu_driver(description_) ? cpu_driver_loop_budget(1)
                                                             : std::numeric_limits<std::int32_t>::max();
-    const VkSpecializationMapEntry budget_entry{0, 0, sizeof budget};
-    const VkSpecializationInfo specialization{1, &budget_entry, sizeof budget, &budget};
-    pipeline_info.stage.pSpecializationInfo = &specialization;
-    pipeline_info.layout = pipeline_layout_;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    const VkResult result = vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline);
-    vkDestroyShaderModule(device_, shader, nullptr);
-    check_vulkan(result, "vkCreateComputePipelines");
+    const VkPipeline pipeline =
+        create_query_pipeline(device_, vulkan_integrate_queries_spirv(method_, tier), layout_.pipeline_layout, budget);
     compile_seconds_ += seconds_since(start);
     pipelines_.emplace(tier, pipeline);
     return pipeline;
@@ -165,32 +121,14 @@ class VulkanComputeBackend final : public ComputeBackend {
     return true;
   }
 
-  void update_descriptors() {
-    VkDescriptorBufferInfo infos[3];
-    VkWriteDescriptorSet writes[3];
-    for (int i = 0; i < 3; ++i) {
-      infos[i] = {buffers_[i].buffer, 0, VK_WHOLE_SIZE};
-      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[i].dstSet = descriptor_set_;
-      writes[i].dstBinding = static_cast<std::uint32_t>(i);
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
-    vkUpdateDescriptorSets(device_, 3, writes, 0, nullptr);
-  }
-
   std::unique_ptr<VulkanContext> context_;
   VkDevice device_ = VK_NULL_HANDLE;  // context_->device()
   IntegrationMethod method_ = IntegrationMethod::legendre;
   std::map<ShaderTier, VkPipeline> pipelines_;
   double compile_seconds_ = 0;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;
+  VulkanQueryLayout layout_;
   VulkanCommands commands_;
-  VulkanBuffer buffers_[3];
+  VulkanBuffer buffers_[kQueryStorageBufferCount];
   std::string description_;
   double setup_seconds_ = 0;
 };
