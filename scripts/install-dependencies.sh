@@ -7,6 +7,9 @@ packages=(
   build-essential cmake ninja-build pkg-config python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   glslang-tools
+  # spirv-opt for SHCLIP_GPU_OPTIMISE_SPIRV (host/gpu_compute) and the Vulkan compile measurements of
+  # glsl/README.md; glslang-tools depends on it already, named here because the build calls it
+  spirv-tools
   # host/: glTF scenes, host math, image files
   libtinygltf-dev libglm-dev libopenimageio-dev
   # OpenImageIO's CMake package names its command-line tools (iconvert, ...) as imported targets and
