@@ -55,9 +55,9 @@ endforeach()
 #
 # With SHCLIP_GPU_OPTIMISE_SPIRV each module then goes through spirv-opt (Debian: spirv-tools, a
 # dependency of glslang-tools) with SHCLIP_GPU_SPIRV_OPT_FLAGS before it is embedded
-# (embed_spirv.cmake); glsl/README.md ("Writing GLSL that CPU drivers compile in reasonable time")
-# has what that does to lavapipe's compile time. Without spirv-opt the option is skipped, with a
-# message.
+# (embed_spirv.cmake). Off by default: it does not make lavapipe's compile cheaper (measured in
+# glsl/README.md, "Vulkan (lavapipe): where the time goes, and spirv-opt"). Without spirv-opt the
+# option is skipped, with a message.
 option(SHCLIP_GPU_OPTIMISE_SPIRV "Run spirv-opt on the Vulkan query shaders before embedding them" OFF)
 set(SHCLIP_GPU_SPIRV_OPT_FLAGS -O CACHE STRING "spirv-opt passes for the Vulkan query shaders")
 set(SHCLIP_GPU_SPIRV_OPT "")
