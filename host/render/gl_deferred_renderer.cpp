@@ -106,8 +106,9 @@ double GlRenderResult::median_wall_milliseconds() const {
 
 namespace {
 // GlDeferredRendererOptions::material_orders: one order in 1..maximum_order per material, and a
-// scene the per-material variant draws (polygon lights only).
-void check_material_orders(const Scene& scene, const std::vector<int>& orders, int maximum_order) {
+// scene the per-material variant draws (polygon lights only: not with emitters or portals).
+void check_material_orders(const Scene& scene, const RenderPlan& plan, const std::vector<int>& orders,
+                           int maximum_order) {
   if (orders.empty()) return;
   if (orders.size() != scene.materials.size())
     throw InvalidInput("material orders: " + std::to_string(orders.size()) + " given for " +
@@ -116,12 +117,10 @@ void check_material_orders(const Scene& scene, const std::vector<int>& orders, i
     if (orders[k] < 1 || orders[k] > maximum_order)
       throw InvalidInput("material orders: order " + std::to_string(orders[k]) + " for material " + std::to_string(k) +
                          " ('" + scene.materials[k].name + "'), outside 1.." + std::to_string(maximum_order));
-  const bool emitters = std::any_of(scene.lights.begin(), scene.lights.end(),
-                                    [](const PolygonLight& light) { return !light.emission_profile.empty(); });
-  if (emitters || !scene.portals.empty())
-    throw NotImplementedYet(std::string("per-material SH orders in a scene with ") +
-                            (emitters ? "emitters" : "portals") +
-                            ": not implemented yet in the OpenGL deferred renderer (give one order)");
+  for (SceneFeature effect : {SceneFeature::emitters, SceneFeature::portals})
+    if (plan.features.has(effect))
+      throw NotImplementedYet(std::string("per-material SH orders in a scene with ") + scene_feature_name(effect) +
+                              ": not implemented yet in the OpenGL deferred renderer (give one order)");
 }
 }  // namespace
 
@@ -131,7 +130,6 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   if (width <= 0 || height <= 0)
     throw InvalidInput("render size " + std::to_string(width) + " x " + std::to_string(height) +
                        " (both must be positive)");
-  check_material_orders(scene, options.material_orders, kMaximumShOrder);
   // The effects the scene calls for: the lighting shader's feature #defines; an effect not drawn
   // yet is an error before any GL work (host/features/render_plan.h).
   // The OpenGL renderer also draws band-limited emitters (with the sh methods).
@@ -152,6 +150,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     drawn.add(SceneFeature::shadows);
   }
   plan_ = make_renderer_plan(scene_features, drawn, "the OpenGL deferred renderer");
+  check_material_orders(scene, plan_, options.material_orders, kMaximumShOrder);
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
       emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));

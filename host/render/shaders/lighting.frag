@@ -260,7 +260,9 @@ layout(std430, binding = 8) readonly buffer MaterialShOrders {
 
 struct SurfacePoint {
   vec3 position;
-  int sh_order;  // the order of the sh methods' integral here (SHCLIP_RENDER_MATERIAL_ORDERS)
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
+  int sh_order;  // the order of the sh methods' integral here (its material's)
+#endif
   ShclipShadingFrame frame;  // normal = z, view in the xz-plane (ggx_brdf.glsl)
   vec3 diffuse_albedo;
   float roughness;  // perceptual (glTF roughness); GGX alpha = roughness^2
@@ -422,10 +424,6 @@ void main() {
     point.phong_exponent = specular_and_exponent.w;
 #if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
     point.sh_order = clamp(material_sh_orders[int(normal_and_material.w + 0.5)], 1, SHCLIP_MAX_ORDER);
-#elif defined(SHCLIP_MAX_ORDER)
-    point.sh_order = SHCLIP_MAX_ORDER;
-#else
-    point.sh_order = 0;  // (the methods without an order)
 #endif
 #if defined(SHCLIP_FEATURE_POLYGON_LIGHTS) || defined(SHCLIP_FEATURE_EMITTERS)
 #if defined(SHCLIP_FEATURE_MEDIUM)
