@@ -407,7 +407,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
                                    gpu::driver_defines(context_->description(),
                                                        static_cast<int>(scene_.lights.size() + scene_.portals.size())),
                                method_plan(method), emission_order_,
-                               material_order_buffer_ != 0 && shading_method_uses_order(method))}},
+                               material_order_buffer_ != 0 && shading_method_uses_order(method), environment_order_)}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the lighting shader (") + shading_method_name(method) +

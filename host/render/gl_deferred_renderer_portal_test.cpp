@@ -2,10 +2,13 @@
 // against the CPU reference (host/reference/portal_integral.h: the map itself by quadrature):
 // assets/scenes/portal_window.gltf, the floor lit by assets/environments/sky.exr through a
 // skylight. Without an OpenGL context every test FAILS with the EGL error.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +88,73 @@ TEST(GlDeferredRendererPortals, ShMatchesTheReferenceUpToTheTruncations) {
     EXPECT_LT(against_projection, 0.0135);
     EXPECT_GT(directional, 30.0 * against_map);
   }
+}
+
+// A scene with both portals and a band-limited emitter whose profile's order (3) exceeds the
+// environments' (2): the lighting pass's product is then of order 3, and each environment's
+// weights keep their own order-2 stride (SHCLIP_ENVIRONMENT_ORDER, shaders/portal_environment.glsl).
+// Light adds up, so the image of the whole scene is the image with the portals alone plus the
+// image with the emitter alone. Two portals onto two environments (the same map under two paths),
+// so that weights read at the wrong stride come from the other environment (before the fix the
+// whole scene's band 2 read the second environment's bands 0 and 1: relative RMS 0.428; after it
+// 5.0e-8, llvmpipe).
+TEST(GlDeferredRendererPortals, EmittersOfHigherOrderThanTheEnvironmentAddUp) {
+  const Scene portal_scene = load_test_scene("portal_window.gltf");
+  const Scene emitter_scene = load_test_scene("emitter_panel.gltf");
+  ASSERT_EQ(portal_scene.portals.size(), 1u);
+  ASSERT_EQ(emitter_scene.lights.at(0).emission_profile.size(), 3u);
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("shclip_portal_emitter_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(directory);
+  const std::filesystem::path copy = directory / "sky_copy.exr";
+  std::filesystem::copy_file(portal_scene.portals[0].environment_path, copy,
+                             std::filesystem::copy_options::overwrite_existing);
+  Scene portals = portal_scene;
+  PolygonPortal second = portals.portals[0];
+  second.name = "second_portal";
+  for (glm::dvec3& v : second.vertices) v.x += 1.5;
+  second.environment_path = copy.string();
+  portals.portals.push_back(second);
+  Scene emitter = portals;
+  emitter.portals.clear();
+  emitter.lights = emitter_scene.lights;
+  Scene both = portals;
+  both.lights = emitter_scene.lights;
+
+  GlDeferredRendererOptions options;
+  options.environment_order = 2;
+  constexpr int kOrder = 2;
+  std::vector<RgbImage> images;
+  GpuGBuffer gpu;
+  for (const Scene* scene : {&both, &portals, &emitter}) {
+    GlDeferredRenderer renderer(*scene, kWidth, kHeight, options);
+    if (scene == &both) gpu = renderer.render_gbuffer();
+    images.push_back(renderer.render(ShadingMethod::sh_legendre, kOrder, 1).radiance);
+  }
+  std::filesystem::remove_all(directory);
+  double squared = 0, sum_squared = 0, portal_squared = 0, emitter_squared = 0;
+  int pixels = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      if (gpu.kind[static_cast<std::size_t>(y) * kWidth + x] != GpuPixelKind::surface) continue;
+      ++pixels;
+      for (int c = 0; c < 3; ++c) {
+        const double sum = images[1].at(x, y, c) + images[2].at(x, y, c);
+        squared += (images[0].at(x, y, c) - sum) * (images[0].at(x, y, c) - sum);
+        sum_squared += sum * sum;
+        portal_squared += images[1].at(x, y, c) * images[1].at(x, y, c);
+        emitter_squared += images[2].at(x, y, c) * images[2].at(x, y, c);
+      }
+    }
+  const double deviation = std::sqrt(squared / sum_squared);
+  std::printf("%d surface pixels: the whole scene against portals + emitter, relative RMS %.3g (the portals' share "
+              "of the energy %.3g, the emitter's %.3g)\n",
+              pixels, deviation, portal_squared / sum_squared, emitter_squared / sum_squared);
+  EXPECT_GT(pixels, 1000);
+  EXPECT_GT(portal_squared / sum_squared, 0.05);
+  EXPECT_GT(emitter_squared / sum_squared, 0.05);
+  // Float rounding of three renders.
+  EXPECT_LT(deviation, 1e-5);
 }
 
 TEST(GlDeferredRendererPortals, OtherMethodsRejectPortalsAsNotImplementedYet) {

@@ -11,9 +11,11 @@ extern const char kRenderRayMarchFragmentSource[];
 namespace shclip::host {
 
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                    const RenderPlan& plan, int emission_order, bool material_orders) {
+                                    const RenderPlan& plan, int emission_order, bool material_orders,
+                                    int environment_order) {
   // Emitters and portals: the integrand is a product with an order-M vector (lighting.frag).
   const bool emitters = plan.features.has(SceneFeature::emitters) || plan.features.has(SceneFeature::portals);
+  const bool portals = plan.features.has(SceneFeature::portals);
   std::string defines;
   switch (method) {
     case ShadingMethod::sh:
@@ -23,6 +25,9 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
                 (emitters ? "#define SHCLIP_BRDF_ORDER " + std::to_string(order) + "\n#define SHCLIP_EMISSION_ORDER " +
                                 std::to_string(emission_order) + "\n"
                           : std::string()) +
+                (portals ? "#define SHCLIP_ENVIRONMENT_ORDER " +
+                               std::to_string(environment_order > 0 ? environment_order : emission_order) + "\n"
+                         : std::string()) +
                 (method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n") +
                 (material_orders ? "#define SHCLIP_RENDER_MATERIAL_ORDERS\n" : "") + brdf_sh_defines;
       break;
@@ -34,10 +39,11 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
 }
 
 std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                   const RenderPlan& plan, int emission_order, bool material_orders) {
+                                   const RenderPlan& plan, int emission_order, bool material_orders,
+                                   int environment_order) {
   return gpu::insert_after_version(
       gpu::kRenderLightingFragmentSource,
-      lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order, material_orders));
+      lighting_shader_defines(method, order, brdf_sh_defines, plan, emission_order, material_orders, environment_order));
 }
 
 std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines,

@@ -15,15 +15,18 @@ namespace shclip::host {
 // by the methods that take one (shading_method_uses_order). With the emitters feature, the sh
 // methods get SHCLIP_BRDF_ORDER order, SHCLIP_EMISSION_ORDER emission_order and SHCLIP_MAX_ORDER
 // order + emission_order - 1 (lighting.frag); with portals the same, emission_order then being at
-// least the environment's order (shaders/portal_lighting.glsl). material_orders (sh methods only):
+// least environment_order, the environment's own order (SHCLIP_ENVIRONMENT_ORDER,
+// shaders/portal_environment.glsl; 0 or less: emission_order). material_orders (sh methods only):
 // SHCLIP_RENDER_MATERIAL_ORDERS, each material at its own order up to `order` (lighting.frag).
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                    const RenderPlan& plan, int emission_order = 1, bool material_orders = false);
+                                    const RenderPlan& plan, int emission_order = 1, bool material_orders = false,
+                                    int environment_order = 0);
 
 // shaders/lighting.frag (includes resolved) with lighting_shader_defines after its #version line:
 // the exact text GlDeferredRenderer compiles.
 std::string lighting_shader_source(ShadingMethod method, int order, const std::string& brdf_sh_defines,
-                                   const RenderPlan& plan, int emission_order = 1, bool material_orders = false);
+                                   const RenderPlan& plan, int emission_order = 1, bool material_orders = false,
+                                   int environment_order = 0);
 
 // The ray-march pass's fragment shader (shaders/ray_march.frag, a scene with a medium) for an SH
 // method: the phase lobe integrated at `order` (SHCLIP_PHASE_ORDER), with sh's integrator (ZHF) or

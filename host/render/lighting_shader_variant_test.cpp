@@ -140,6 +140,22 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     EXPECT_TRUE(contains(preprocessed.output, "environment_in_shading_frame("));
     EXPECT_FALSE(contains(preprocessed.output, "light_contribution(light, point)"));  // no polygon lights
   }
+  // Emitters of profile order 4 with an order-2 environment: the product is of order 4, the
+  // environment's weights keep their own stride (SHCLIP_ENVIRONMENT_ORDER 2); an environment order
+  // above the product's is an #error.
+  const RenderPlan emitters_and_portals = make_render_plan(
+      SceneFeatureSet{SceneFeature::polygon_lights, SceneFeature::emitters, SceneFeature::portals, SceneFeature::diffuse});
+  const std::string both = lighting_shader_source(ShadingMethod::sh_legendre, 3, kBrdfShDefines, emitters_and_portals,
+                                                  4, false, 2);
+  EXPECT_TRUE(contains(both, "#define SHCLIP_EMISSION_ORDER 4\n#define SHCLIP_ENVIRONMENT_ORDER 2\n"));
+  const Preprocessed both_preprocessed = preprocess(both);
+  ASSERT_EQ(both_preprocessed.exit_code, 0) << both_preprocessed.output;
+  EXPECT_TRUE(contains(both_preprocessed.output, "environment *(2 * 2)"));
+  const Preprocessed too_high = preprocess(
+      lighting_shader_source(ShadingMethod::sh_legendre, 3, kBrdfShDefines, emitters_and_portals, 2, false, 3));
+  EXPECT_NE(too_high.exit_code, 0);
+  EXPECT_TRUE(contains(too_high.output, "SHCLIP_ENVIRONMENT_ORDER must not exceed SHCLIP_EMISSION_ORDER"))
+      << too_high.output;
   // Shadows with sh, sh-legendre and mc: the BVH traversal and the estimator's shadow rays, with
   // the control variate's residual (integrand 2) for the sh methods and shadowed samples
   // (integrand 1) for mc; ltc and arvo stop at the #error.

@@ -42,7 +42,9 @@
 //                                  OpenGL (shaders/portal_lighting.glsl), with SHCLIP_BRDF_ORDER N,
 //                                  SHCLIP_EMISSION_ORDER M (the order of the product's second
 //                                  factor: the environment's, and the emission profiles' in a scene
-//                                  with both) and SHCLIP_MAX_ORDER = N + M - 1: the environment's SH
+//                                  with both), SHCLIP_ENVIRONMENT_ORDER M_e <= M (the
+//                                  environment's own order; its bands l >= M_e are 0 in the
+//                                  product) and SHCLIP_MAX_ORDER = N + M - 1: the environment's SH
 //                                  vector rotated into the shading frame, multiplied with the BRDF
 //                                  by the triple-product table and integrated over each portal
 //                                  (unshadowed: the renderer rejects portals with shadows); with

@@ -1,7 +1,10 @@
 // shclip-render: the portals and their environments' SH vectors, shared by the lighting pass
 // (portal_lighting.glsl) and the ray-march pass (ray_march.frag) under SHCLIP_FEATURE_PORTALS.
-// Needs SHCLIP_EMISSION_ORDER M (the environment's SH order), the library (shclip.glsl) and
-// ShclipShadingFrame (ggx_brdf.glsl).
+// Needs SHCLIP_EMISSION_ORDER M (the order of the vectors it gives), the library (shclip.glsl) and
+// ShclipShadingFrame (ggx_brdf.glsl); SHCLIP_ENVIRONMENT_ORDER M_e <= M, the environments' own SH
+// order (the weights buffer's stride), defaults to M. The lighting pass of a scene with both
+// emitters and portals has M = the larger of the emitters' profile order and M_e: there the
+// environment's bands l >= M_e are 0.
 //
 // environment_in_shading_frame: the environment's order-M SH vector in a frame F (z = the frame's
 // normal), from its zonal lobe weights beta (host/environment/environment_projection.h, computed
@@ -12,7 +15,15 @@
 #ifndef SHCLIP_RENDER_PORTAL_ENVIRONMENT
 #define SHCLIP_RENDER_PORTAL_ENVIRONMENT
 
+#ifndef SHCLIP_ENVIRONMENT_ORDER
+#define SHCLIP_ENVIRONMENT_ORDER SHCLIP_EMISSION_ORDER
+#endif
+#if SHCLIP_ENVIRONMENT_ORDER > SHCLIP_EMISSION_ORDER
+#error "SHCLIP_ENVIRONMENT_ORDER must not exceed SHCLIP_EMISSION_ORDER"
+#endif
+// The coefficients of an environment's vector (order M) and its lobe weights per environment (M_e).
 #define SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT (SHCLIP_EMISSION_ORDER * SHCLIP_EMISSION_ORDER)
+#define SHCLIP_ENVIRONMENT_WEIGHT_COUNT (SHCLIP_ENVIRONMENT_ORDER * SHCLIP_ENVIRONMENT_ORDER)
 
 // One portal, std430 (144 bytes; GlDeferredRenderer packs the same layout): world-space vertices
 // counter-clockwise seen from the front, and which environment it shows.
@@ -26,8 +37,8 @@ struct RenderPortal {
 layout(std430, binding = 4) readonly buffer RenderPortals {
   RenderPortal render_portals[];
 };
-// Per environment, SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT lobe weights beta_(l, d) (rgb) at
-// l^2 + d (environment_lobe_weights).
+// Per environment, SHCLIP_ENVIRONMENT_WEIGHT_COUNT lobe weights beta_(l, d) (rgb) at l^2 + d
+// (environment_lobe_weights).
 layout(std430, binding = 5) readonly buffer EnvironmentLobeWeights {
   vec4 environment_lobe_weights[];
 };
@@ -37,13 +48,13 @@ uniform int portal_count;
 void environment_in_shading_frame(int environment, ShclipShadingFrame frame,
                                   out vec3 coefficients[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT]) {
   for (int k = 0; k < SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT; ++k) coefficients[k] = vec3(0.0);
-  int base = environment * SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT;
+  int base = environment * SHCLIP_ENVIRONMENT_WEIGHT_COUNT;
   float basis[SHCLIP_MAX_COEFFICIENT_COUNT];
-  for (int d = 0; d < 2 * SHCLIP_EMISSION_ORDER - 1; ++d) {
-    shclip_evaluate_spherical_harmonics(SHCLIP_EMISSION_ORDER, shclip_to_shading_frame(frame, shclip_zonal_lobe_direction(d)),
-                                        basis);
+  for (int d = 0; d < 2 * SHCLIP_ENVIRONMENT_ORDER - 1; ++d) {
+    shclip_evaluate_spherical_harmonics(SHCLIP_ENVIRONMENT_ORDER,
+                                        shclip_to_shading_frame(frame, shclip_zonal_lobe_direction(d)), basis);
     // Band l uses the directions d < 2l + 1.
-    for (int l = (d + 1) / 2; l < SHCLIP_EMISSION_ORDER; ++l) {
+    for (int l = (d + 1) / 2; l < SHCLIP_ENVIRONMENT_ORDER; ++l) {
       vec3 weight = environment_lobe_weights[base + l * l + d].rgb;
       for (int m = -l; m <= l; ++m) coefficients[l * (l + 1) + m] += weight * basis[l * (l + 1) + m];
     }
