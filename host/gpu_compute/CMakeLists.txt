@@ -21,7 +21,6 @@ endif()
 # The largest order the shaders are compiled for: the generated tables' limit.
 set(SHCLIP_GPU_MAX_ORDER 24)
 set(glsl_dir ${SHCLIP_GLSL_INCLUDE_DIR})
-set(shader ${glsl_dir}/examples/integrate_queries.comp)
 file(GLOB_RECURSE glsl_files CONFIGURE_DEPENDS ${glsl_dir}/shclip/*.glsl)
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated})
@@ -75,16 +74,26 @@ set(SHCLIP_GPU_VERTEX_TIERS 8 32)
 set(spirv_headers)
 set(spirv_table "")
 set(spirv_includes "")
+# Both stages: integrate_queries.comp for the compute backend and integrate_queries.frag for the
+# fragment backend (vulkan_fragment.cpp), which lavapipe compiles without the coroutine cost of its
+# compute shaders (glsl/README.md, "Vulkan (lavapipe): where the time goes").
+foreach(stage comp frag)
 foreach(variant legendre zhf)
   foreach(tier IN LISTS SHCLIP_GPU_ORDER_TIERS)
     foreach(vertices IN LISTS SHCLIP_GPU_VERTEX_TIERS)
+      set(shader ${glsl_dir}/examples/integrate_queries.${stage})
       set(defines -DSHCLIP_MAX_ORDER=${tier} -DSHCLIP_MAX_POLYGON_VERTICES=${vertices})
       set(method IntegrationMethod::legendre)
       if(variant STREQUAL "zhf")
         list(APPEND defines -DSHCLIP_INTEGRATOR_ZHF)
         set(method IntegrationMethod::zonal_harmonic_factorization)
       endif()
+      set(stage_value QueryShaderStage::compute)
       set(name integrate_queries_${variant}_${tier}_${vertices})
+      if(stage STREQUAL "frag")
+        set(stage_value QueryShaderStage::fragment)
+        set(name integrate_queries_fragment_${variant}_${tier}_${vertices})
+      endif()
       set(header ${generated}/${name}_spv.h)
       if(SHCLIP_GPU_SPIRV_OPT)
         add_custom_command(
@@ -97,7 +106,7 @@ foreach(variant legendre zhf)
                   -DNAME=k_${name}_spv -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
           DEPENDS ${shader} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
           DEPFILE ${generated}/${name}_spv.d
-          COMMENT "Compiling integrate_queries.comp to SPIR-V and optimising it (${variant}, order ${tier}, ${vertices} vertices)"
+          COMMENT "Compiling integrate_queries.${stage} to SPIR-V and optimising it (${variant}, order ${tier}, ${vertices} vertices)"
           VERBATIM)
       else()
         add_custom_command(
@@ -106,15 +115,27 @@ foreach(variant legendre zhf)
                   --depfile ${generated}/${name}_spv.d --vn k_${name}_spv ${shader} -o ${header}
           DEPENDS ${shader}
           DEPFILE ${generated}/${name}_spv.d
-          COMMENT "Compiling integrate_queries.comp to SPIR-V (${variant}, order ${tier}, ${vertices} vertices)"
+          COMMENT "Compiling integrate_queries.${stage} to SPIR-V (${variant}, order ${tier}, ${vertices} vertices)"
           VERBATIM)
       endif()
       list(APPEND spirv_headers ${header})
       string(APPEND spirv_includes "#include \"${name}_spv.h\"\n")
-      string(APPEND spirv_table "  {${method}, ${tier}, ${vertices}, k_${name}_spv, sizeof k_${name}_spv / sizeof(uint32_t)},\n")
+      string(APPEND spirv_table "  {${stage_value}, ${method}, ${tier}, ${vertices}, k_${name}_spv, sizeof k_${name}_spv / sizeof(uint32_t)},\n")
     endforeach()
   endforeach()
 endforeach()
+endforeach()
+# The fragment backend's full-screen triangle.
+set(triangle_header ${generated}/full_screen_triangle_vert_spv.h)
+add_custom_command(
+  OUTPUT ${triangle_header}
+  COMMAND ${SHCLIP_GPU_GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.1
+          --vn k_full_screen_triangle_vert_spv ${CMAKE_CURRENT_SOURCE_DIR}/full_screen_triangle.vert -o ${triangle_header}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/full_screen_triangle.vert
+  COMMENT "Compiling full_screen_triangle.vert to SPIR-V"
+  VERBATIM)
+list(APPEND spirv_headers ${triangle_header})
+string(APPEND spirv_includes "#include \"full_screen_triangle_vert_spv.h\"\n")
 file(CONFIGURE OUTPUT ${generated}/spirv_includes.inc CONTENT "${spirv_includes}")
 file(CONFIGURE OUTPUT ${generated}/spirv_table.inc CONTENT "${spirv_table}")
 string(REPLACE ";" "," vertex_tier_list "${SHCLIP_GPU_VERTEX_TIERS}")
@@ -125,6 +146,7 @@ add_library(shclip_gpu_compute STATIC
   gl_compute.cpp
   vulkan_context.cpp
   vulkan_compute.cpp
+  vulkan_fragment.cpp
   vulkan_query_pipeline.cpp
   shaders.cpp
   ${generated}/integrate_queries_comp_gl_source.cpp
@@ -135,7 +157,7 @@ target_include_directories(shclip_gpu_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_features(shclip_gpu_compute PUBLIC cxx_std_20)
 target_compile_options(shclip_gpu_compute PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
-set_source_files_properties(vulkan_context.cpp vulkan_compute.cpp vulkan_query_pipeline.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+set_source_files_properties(vulkan_context.cpp vulkan_compute.cpp vulkan_fragment.cpp vulkan_query_pipeline.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_compile_definitions(shclip_gpu_compute PUBLIC SHCLIP_GPU_MAX_ORDER=${SHCLIP_GPU_MAX_ORDER}
                            PRIVATE "SHCLIP_GPU_ORDER_TIERS=${tier_list}" "SHCLIP_GPU_VERTEX_TIERS=${vertex_tier_list}")
 # EGL only: GL entry points come from eglGetProcAddress (never link -lGL: toolchain.md).

@@ -204,7 +204,7 @@ void main() {
 }
 )";
 
-enum class ShaderStage { compute, fragment };
+using ShaderStage = QueryShaderStage;
 
 class GlComputeBackend final : public ComputeBackend {
  public:

@@ -132,6 +132,17 @@ std::unique_ptr<ComputeBackend> make_vulkan_compute_backend(IntegrationMethod me
 // fragment per query in a 64-pixel-wide target, one full-screen draw per batch) on OpenGL: the
 // library as a renderer's lighting pass calls it. For the fragment-stage parity test.
 std::unique_ptr<ComputeBackend> make_gl_fragment_backend(IntegrationMethod method, std::string& error);
+// The same fragment shader on Vulkan (the same target, one draw per batch, results written to the
+// storage buffer; needs the device feature fragmentStoresAndAtomics). Mesa's lavapipe compiles a
+// fragment shader without the LLVM coroutine its compute shaders become, so this is the Vulkan
+// backend whose compile finishes on a CPU driver (glsl/README.md).
+// Its device_description() ends in " (fragment shader)".
+std::unique_ptr<ComputeBackend> make_vulkan_fragment_backend(IntegrationMethod method, std::string& error);
+// Vulkan as the CLI (--backend vulkan) and the stability table take it: the compute backend, but
+// on a CPU driver (lavapipe) the fragment backend, since the compute pipeline compiles there for
+// over 20 minutes per shader tier. The environment variable SHCLIP_VULKAN_QUERY_STAGE (compute or
+// fragment) overrides the choice; another value is an error.
+std::unique_ptr<ComputeBackend> make_vulkan_backend(IntegrationMethod method, std::string& error);
 
 // A compiled variant of integrate_queries.comp: its SHCLIP_MAX_ORDER and SHCLIP_MAX_POLYGON_VERTICES.
 // Compile time in a CPU driver (llvmpipe, lavapipe) grows with both, so the backends compile the
@@ -165,7 +176,12 @@ std::string driver_defines(const std::string& device_description, int integratio
 int cpu_driver_loop_budget(int integrations_per_invocation);
 // The same with `defines` (full "#define ..." lines) inserted after the #version line of `source`.
 std::string insert_after_version(const std::string& source, const std::string& defines);
-// The SPIR-V words of integrate_queries.comp for Vulkan, for a tier shader_tier() returns.
-std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier);
+// The shader stage that answers the queries: integrate_queries.comp or integrate_queries.frag.
+enum class QueryShaderStage { compute, fragment };
+// The SPIR-V words of integrate_queries.comp (or .frag) for Vulkan, for a tier shader_tier() returns.
+std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier,
+                                                              QueryShaderStage stage = QueryShaderStage::compute);
+// The fragment backend's vertex shader (full_screen_triangle.vert): one triangle over the target.
+std::span<const std::uint32_t> vulkan_full_screen_triangle_spirv();
 
 }  // namespace shclip::gpu

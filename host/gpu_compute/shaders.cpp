@@ -15,7 +15,9 @@ extern const char kIntegrateQueriesFragmentGlslSource[];
 namespace {
 #include "spirv_includes.inc"
 
+using shclip::gpu::QueryShaderStage;
 struct SpirvModule {
+  QueryShaderStage stage;
   shclip::IntegrationMethod method;
   int max_order;
   int max_vertices;
@@ -95,12 +97,17 @@ std::string driver_defines(const std::string& device_description, int integratio
          "\n";
 }
 
-std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier) {
+std::span<const std::uint32_t> vulkan_integrate_queries_spirv(IntegrationMethod method, ShaderTier tier,
+                                                              QueryShaderStage stage) {
   for (const SpirvModule& module : kSpirvModules)
-    if (module.method == method && module.max_order == tier.max_order && module.max_vertices == tier.max_vertices)
+    if (module.stage == stage && module.method == method && module.max_order == tier.max_order && module.max_vertices == tier.max_vertices)
       return {module.words, module.size};
   throw std::invalid_argument("no built-in SPIR-V for SHCLIP_MAX_ORDER " + std::to_string(tier.max_order) +
                               " and SHCLIP_MAX_POLYGON_VERTICES " + std::to_string(tier.max_vertices));
+}
+
+std::span<const std::uint32_t> vulkan_full_screen_triangle_spirv() {
+  return {k_full_screen_triangle_vert_spv, std::size(k_full_screen_triangle_vert_spv)};
 }
 
 }  // namespace shclip::gpu

@@ -1,14 +1,19 @@
 #include "vulkan_query_pipeline.h"
 
+#include <cstring>
+#include <limits>
+
+#include "vulkan_query_backend.h"
+
 namespace shclip::gpu {
 
-void create_query_layout(VkDevice device, VulkanQueryLayout& layout) {
+void create_query_layout(VkDevice device, VulkanQueryLayout& layout, VkShaderStageFlags stages) {
   VkDescriptorSetLayoutBinding bindings[kQueryStorageBufferCount] = {};
   for (std::uint32_t i = 0; i < kQueryStorageBufferCount; ++i) {
     bindings[i].binding = i;
     bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     bindings[i].descriptorCount = 1;
-    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    bindings[i].stageFlags = stages;
   }
   VkDescriptorSetLayoutCreateInfo set_layout_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set_layout_info.bindingCount = kQueryStorageBufferCount;
@@ -52,6 +57,63 @@ void bind_query_buffers(VkDevice device, VkDescriptorSet set, const VulkanBuffer
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(device, kQueryStorageBufferCount, writes, 0, nullptr);
+}
+
+void VulkanQueryBuffers::upload(const VulkanContext& context, VkDescriptorSet set, const QueryBatch& batch) {
+  const std::span<const std::byte> queries = batch.query_buffer();
+  const std::span<const float> coefficients = batch.coefficient_buffer();
+  bool rebound = ensure(context, buffers_[0], queries.size_bytes());
+  rebound |= ensure(context, buffers_[1], coefficients.size_bytes());
+  rebound |= ensure(context, buffers_[2], batch.result_buffer().size_bytes());
+  if (rebound) bind_query_buffers(context.device(), set, buffers_);
+  std::memcpy(buffers_[0].mapped, queries.data(), queries.size_bytes());
+  std::memcpy(buffers_[1].mapped, coefficients.data(), coefficients.size_bytes());
+}
+
+void VulkanQueryBuffers::read_results(QueryBatch& batch) const {
+  const std::span<float> results = batch.result_buffer();
+  std::memcpy(results.data(), buffers_[2].mapped, results.size_bytes());
+}
+
+void VulkanQueryBuffers::destroy(const VulkanContext& context) {
+  for (VulkanBuffer& b : buffers_) context.destroy(b);
+}
+
+// Grows a host-visible buffer to hold `bytes` (with a quarter to spare); true when it was
+// (re)created.
+bool VulkanQueryBuffers::ensure(const VulkanContext& context, VulkanBuffer& buffer, VkDeviceSize bytes) {
+  if (bytes <= buffer.size && buffer.buffer) return false;
+  vkDeviceWaitIdle(context.device());
+  context.destroy(buffer);
+  buffer = context.create_host_visible_buffer(bytes + bytes / 4 + 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  return true;
+}
+
+void record_host_to_shader_barrier(VkCommandBuffer commands, VkPipelineStageFlags stage) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_HOST_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_HOST_BIT, stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+void record_shader_to_host_barrier(VkCommandBuffer commands, VkPipelineStageFlags stage) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(commands, stage, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+VulkanQueryBackend::~VulkanQueryBackend() {
+  if (!context_ || !context_->device()) return;
+  vkDeviceWaitIdle(device_);
+  buffers_.destroy(*context_);
+  context_->destroy(commands_);
+  for (const auto& [tier, pipeline] : pipelines_) vkDestroyPipeline(device_, pipeline, nullptr);
+  destroy(device_, layout_);
+}
+
+std::int32_t VulkanQueryBackend::small_polygon_loop_budget() const {
+  return is_cpu_driver(description_) ? cpu_driver_loop_budget(1) : std::numeric_limits<std::int32_t>::max();
 }
 
 VkPipeline create_query_pipeline(VkDevice device, std::span<const std::uint32_t> spirv, VkPipelineLayout layout,

@@ -1,6 +1,9 @@
-# GPU parity (label parity): the OpenGL and Vulkan compute backends (host/gpu_compute) against the
-# C++ reference in double on random float-exact polygons. Runs on llvmpipe/lavapipe in CI; skips
-# only when a backend cannot start and SHCLIP_REQUIRE_GPU_BACKENDS is unset.
+# GPU parity (label parity): the OpenGL and Vulkan compute backends (host/gpu_compute) and the same
+# queries in a fragment shader on both APIs, against the C++ reference in double on random
+# float-exact polygons, and OpenGL against Vulkan. Built with -DSHCLIP_BUILD_GPU_BACKENDS=ON (not in
+# CI: the shader compiles on llvmpipe/lavapipe take most of an hour). On lavapipe the Vulkan
+# compute test skips (its compile takes over 20 minutes per tier) and the fragment tests cover
+# Vulkan. A test skips only when a backend cannot start and SHCLIP_REQUIRE_GPU_BACKENDS is unset.
 if(NOT TARGET shclip_gpu_compute)
   message(STATUS "parity tests skipped: shclip_gpu_compute is not built")
   return()
@@ -14,6 +17,9 @@ target_compile_options(gpu_parity_test PRIVATE -Wall -Wextra -Wpedantic)
 # on a machine compiles them (minutes on 2 cores), Mesa's disk cache makes later runs fast.
 add_test(NAME gpu_parity COMMAND gpu_parity_test --gtest_filter=GpuParity.*)
 set_tests_properties(gpu_parity PROPERTIES LABELS parity TIMEOUT 1500 ENVIRONMENT "LP_NUM_THREADS=2")
+# The Vulkan backend's choice of shader stage (seconds: nothing is compiled).
+add_test(NAME gpu_vulkan_backend_choice COMMAND gpu_parity_test --gtest_filter=VulkanBackendChoice.*)
+set_tests_properties(gpu_vulkan_backend_choice PROPERTIES LABELS parity TIMEOUT 120)
 # The queries where a CPU driver misses the target (gpu_parity_test.cpp, kParityKnownGaps), each
 # alone, the figure reached asserted.
 add_test(NAME gpu_parity_known_gap COMMAND gpu_parity_test --gtest_filter=KnownGap.*)

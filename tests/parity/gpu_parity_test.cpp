@@ -1,6 +1,6 @@
 // GPU parity: 10,240 random queries (float-exact polygons, optional clipping normal, SH vectors and
-// zonal lobes, orders 1..16) through the OpenGL and Vulkan compute backends, against the C++
-// reference in double. Error of a query: max over its N^2 basis integrals of |value - reference|
+// zonal lobes, orders 1..16) through the OpenGL and Vulkan compute backends and the same queries'
+// fragment shader on both APIs, against the C++ reference in double. Error of a query: max over its N^2 basis integrals of |value - reference|
 // divided by the solid angle of the region actually integrated (after clipping; absolute error
 // when that region is empty).
 #include <gtest/gtest.h>
@@ -144,10 +144,22 @@ double basis_error(const std::vector<float>& value, const std::vector<double>& r
   return std::fabs(solid_angle) > 0 ? worst / std::fabs(solid_angle) : worst;
 }
 
+// kind: "gl" or "vulkan" (the compute shader), "gl-fragment" or "vulkan-fragment".
 std::unique_ptr<shclip::gpu::ComputeBackend> start_backend(const std::string& kind, IntegrationMethod method,
                                                            std::string& error) {
-  return kind == "gl" ? shclip::gpu::make_gl_compute_backend(method, error)
-                      : shclip::gpu::make_vulkan_compute_backend(method, error);
+  if (kind == "gl") return shclip::gpu::make_gl_compute_backend(method, error);
+  if (kind == "gl-fragment") return shclip::gpu::make_gl_fragment_backend(method, error);
+  if (kind == "vulkan-fragment") return shclip::gpu::make_vulkan_fragment_backend(method, error);
+  return shclip::gpu::make_vulkan_compute_backend(method, error);
+}
+
+// Lavapipe (Mesa 22.3, LLVM 15) compiles the compute shader for over 20 minutes per tier (1,312 CPU
+// seconds at order 4 with 32 vertices: LLVM's coroutine frame building, glsl/README.md); the Vulkan
+// fragment backend runs the same queries there. Set SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER=1 to
+// run the compute shader on lavapipe anyway (hours).
+bool skips_vulkan_compute_here(const shclip::gpu::ComputeBackend& backend) {
+  return shclip::gpu::is_cpu_driver(backend.device_description()) &&
+         !std::getenv("SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER");
 }
 
 const std::vector<Case>& legendre_cases() {
@@ -167,16 +179,18 @@ std::map<std::string, Outcome>& outcomes() {
 // float arithmetic (no fma contraction, its own rounding of the same expressions) 1.13e-5.
 // check_legendre skips them on CPU drivers; KnownGap.* asserts the figures (label known-gap).
 struct ParityKnownGap {
-  std::string backend;  // "gl" or "vulkan"; the compute and fragment shaders alike for "gl"
+  std::string backend;  // a start_backend kind; "gl" covers "gl-fragment" too
   std::size_t query;
   double reached;
 };
-const std::vector<ParityKnownGap> kParityKnownGaps = {{"gl", 7246, 1.13e-5}};
+// Vulkan's fragment shader on lavapipe (the same LLVM code generation) reaches 1.13e-5 there too.
+const std::vector<ParityKnownGap> kParityKnownGaps = {{"gl", 7246, 1.13e-5}, {"vulkan-fragment", 7246, 1.13e-5}};
 
 bool is_known_gap(const std::string& kind, const std::string& device, std::size_t query) {
   if (!shclip::gpu::is_cpu_driver(device)) return false;
+  const std::string gap_kind = kind == "gl-fragment" ? "gl" : kind;
   for (const ParityKnownGap& gap : kParityKnownGaps)
-    if (gap.backend == kind && gap.query == query) return true;
+    if (gap.backend == gap_kind && gap.query == query) return true;
   return false;
 }
 
@@ -190,6 +204,9 @@ bool is_known_gap(const std::string& kind, const std::string& device, std::size_
 
 void check_legendre(const std::string& kind) {
   START_OR_SKIP(backend, kind, IntegrationMethod::legendre);
+  if (kind == "vulkan" && skips_vulkan_compute_here(*backend))
+    GTEST_SKIP() << "the compute shader on " << backend->device_description()
+                 << " compiles for over 20 minutes per tier; VulkanFragmentShaderMatchesDoubleReference covers Vulkan here";
   const std::vector<Case>& cases = legendre_cases();
   const auto start = std::chrono::steady_clock::now();
   Outcome out = run_cases(*backend, cases);
@@ -222,37 +239,37 @@ void check_legendre(const std::string& kind) {
 TEST(GpuParity, OpenGlLegendreMatchesDoubleReference) { check_legendre("gl"); }
 TEST(GpuParity, VulkanLegendreMatchesDoubleReference) { check_legendre("vulkan"); }
 
-TEST(GpuParity, OpenGlAndVulkanAgree) {
-  if (!outcomes().count("gl") || !outcomes().count("vulkan")) GTEST_SKIP() << "needs both backends' results";
-  const Outcome& gl = outcomes()["gl"];
-  const Outcome& vk = outcomes()["vulkan"];
+// The same cases through two backends: worst basis difference over the solid angle <= 1e-5.
+void check_agreement(const std::string& a_kind, const std::string& b_kind) {
+  if (!outcomes().count(a_kind) || !outcomes().count(b_kind))
+    GTEST_SKIP() << "needs the results of " << a_kind << " and " << b_kind;
+  const Outcome& a = outcomes()[a_kind];
+  const Outcome& b = outcomes()[b_kind];
   const std::vector<Case>& cases = legendre_cases();
   double worst = 0, worst_lobe = 0;
   std::size_t identical = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    std::vector<double> as_double(vk.basis[i].begin(), vk.basis[i].end());
-    const double e = basis_error(gl.basis[i], as_double, cases[i].solid_angle);
+    std::vector<double> as_double(b.basis[i].begin(), b.basis[i].end());
+    const double e = basis_error(a.basis[i], as_double, cases[i].solid_angle);
     worst = std::max(worst, e);
-    identical += gl.basis[i] == vk.basis[i];
+    identical += a.basis[i] == b.basis[i];
     if (cases[i].lobe)
-      worst_lobe = std::max(worst_lobe, std::fabs(gl.lobe_integral[i] - vk.lobe_integral[i]) /
-                                            std::max(1e-30, std::fabs(double(vk.lobe_integral[i]))));
+      worst_lobe = std::max(worst_lobe, std::fabs(a.lobe_integral[i] - b.lobe_integral[i]) /
+                                            std::max(1e-30, std::fabs(double(b.lobe_integral[i]))));
   }
-  std::printf("OpenGL vs Vulkan: worst basis difference / |solid angle| %.2e; %zu of %zu queries bit-identical; "
-              "worst lobe relative difference %.2e\n", worst, identical, cases.size(), worst_lobe);
+  std::printf("%s vs %s: worst basis difference / |solid angle| %.2e; %zu of %zu queries bit-identical; "
+              "worst lobe relative difference %.2e\n", a_kind.c_str(), b_kind.c_str(), worst, identical, cases.size(),
+              worst_lobe);
   EXPECT_LE(worst, 1e-5);
 }
+
+TEST(GpuParity, OpenGlAndVulkanAgree) { check_agreement("gl", "vulkan"); }
 
 // The same queries answered in a fragment shader (one fragment per query, the way the renderer's
 // lighting pass calls the library): against the double reference like the compute shader, and
 // bit for bit against the OpenGL compute results where those are available.
 TEST(GpuParity, OpenGlFragmentShaderMatchesReferenceAndCompute) {
-  std::string start_error;
-  auto backend = shclip::gpu::make_gl_fragment_backend(IntegrationMethod::legendre, start_error);
-  if (!backend) {
-    if (std::getenv("SHCLIP_REQUIRE_GPU_BACKENDS")) FAIL() << "gl fragment backend cannot start: " << start_error;
-    GTEST_SKIP() << "gl fragment backend cannot start: " << start_error;
-  }
+  START_OR_SKIP(backend, std::string("gl-fragment"), IntegrationMethod::legendre);
   const std::vector<Case>& cases = legendre_cases();
   const auto start = std::chrono::steady_clock::now();
   const Outcome fragment = run_cases(*backend, cases);
@@ -280,12 +297,24 @@ TEST(GpuParity, OpenGlFragmentShaderMatchesReferenceAndCompute) {
   if (have_compute)
     std::printf("  vs the compute shader: worst basis difference / |solid angle| %.2e; %zu of %zu bit-identical\n",
                 worst_vs_compute, identical, cases.size());
+  outcomes()["gl-fragment"] = fragment;
 }
 
+// Vulkan through the fragment shader (on lavapipe the only Vulkan stage that compiles in minutes),
+// against the double reference, and against OpenGL's fragment shader.
+TEST(GpuParity, VulkanFragmentShaderMatchesDoubleReference) { check_legendre("vulkan-fragment"); }
+TEST(GpuParity, OpenGlAndVulkanFragmentShadersAgree) { check_agreement("gl-fragment", "vulkan-fragment"); }
+
 // The ZHF route's float error per order, GPU against the C++ float ZHF (both against double).
-TEST(GpuParity, ZhfRouteNoWorseThanCppFloat) {
+// On a CPU driver Vulkan takes the fragment shader (skips_vulkan_compute_here).
+void check_zhf(std::string kind) {
   constexpr int kZhfMaxOrder = 8;
-  START_OR_SKIP(backend, "vulkan", IntegrationMethod::zonal_harmonic_factorization);
+  START_OR_SKIP(backend, kind, IntegrationMethod::zonal_harmonic_factorization);
+  if (kind == "vulkan" && skips_vulkan_compute_here(*backend)) {
+    kind = "vulkan-fragment";
+    backend = start_backend(kind, IntegrationMethod::zonal_harmonic_factorization, start_error);
+    ASSERT_TRUE(backend) << start_error;
+  }
   std::vector<Case> cases = make_cases(2048, kZhfMaxOrder, 7);
   for (Case& c : cases) {
     c.coefficients.clear();
@@ -305,12 +334,39 @@ TEST(GpuParity, ZhfRouteNoWorseThanCppFloat) {
     gpu[c.order] = std::max(gpu[c.order], basis_error(out.basis[i], c.basis, c.solid_angle));
     cpp[c.order] = std::max(cpp[c.order], basis_error(basis, c.basis, c.solid_angle));
   }
-  std::printf("ZHF float error (max |basis - ref| / |solid angle|), %s vs C++ float:\n",
+  std::printf("ZHF float error (max |basis - ref| / |solid angle|), %s on %s vs C++ float:\n", kind.c_str(),
               backend->device_description().c_str());
   for (int n = 1; n <= kZhfMaxOrder; ++n) {
     std::printf("  order %2d: GPU %.2e  C++ float %.2e\n", n, gpu[n], cpp[n]);
     EXPECT_LE(gpu[n], 4 * cpp[n] + 1e-6) << "order " << n;
   }
+}
+
+TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnOpenGl) { check_zhf("gl"); }
+TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnVulkan) { check_zhf("vulkan"); }
+
+// make_vulkan_backend's choice of stage (no shader is compiled: the backends compile on first use).
+TEST(VulkanBackendChoice, TheEnvironmentVariableChoosesTheStageAndACpuDriverGetsTheFragmentShader) {
+  std::string error;
+  ASSERT_EQ(setenv("SHCLIP_VULKAN_QUERY_STAGE", "geometry", 1), 0);
+  EXPECT_EQ(shclip::gpu::make_vulkan_backend(IntegrationMethod::legendre, error), nullptr);
+  EXPECT_EQ(error, "SHCLIP_VULKAN_QUERY_STAGE is 'geometry': it must be compute or fragment");
+  error.clear();
+  ASSERT_EQ(setenv("SHCLIP_VULKAN_QUERY_STAGE", "fragment", 1), 0);
+  const auto fragment = shclip::gpu::make_vulkan_backend(IntegrationMethod::legendre, error);
+  ASSERT_EQ(unsetenv("SHCLIP_VULKAN_QUERY_STAGE"), 0);
+  if (!fragment) {
+    if (std::getenv("SHCLIP_REQUIRE_GPU_BACKENDS")) FAIL() << "vulkan cannot start: " << error;
+    GTEST_SKIP() << "vulkan cannot start: " << error;
+  }
+  const std::string suffix = " (fragment shader)";
+  const std::string& description = fragment->device_description();
+  ASSERT_GE(description.size(), suffix.size());
+  EXPECT_EQ(description.substr(description.size() - suffix.size()), suffix);
+  const auto chosen = shclip::gpu::make_vulkan_backend(IntegrationMethod::legendre, error);
+  ASSERT_NE(chosen, nullptr) << error;
+  const bool fragment_chosen = chosen->device_description().find(suffix) != std::string::npos;
+  EXPECT_EQ(fragment_chosen, shclip::gpu::is_cpu_driver(chosen->device_description())) << chosen->device_description();
 }
 
 // The known gaps: each query alone through its backend's compute shader (the tier's shader comes

@@ -78,7 +78,11 @@ Options (also as --option=value):
                               gl      the GLSL library's compute shader on OpenGL 4.5 (headless
                                       EGL: a real driver, or Mesa's llvmpipe);
                               vulkan  the same shader as SPIR-V on Vulkan 1.1 (the first real
-                                      GPU, else lavapipe).
+                                      GPU, else lavapipe; on lavapipe the same queries
+                                      in a fragment shader, since its compute pipeline
+                                      compiles for over 20 minutes per tier;
+                                      SHCLIP_VULKAN_QUERY_STAGE=compute|fragment
+                                      chooses).
                             The GPU backends compute in float only (--precision double is
                             refused, exit 2). They answer orders up to 24 (the GLSL tables'
                             limit; a higher order gets an error line) and polygons of up to 32

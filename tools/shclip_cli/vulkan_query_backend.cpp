@@ -8,7 +8,7 @@ std::unique_ptr<QueryBackend> make_vulkan_query_backend(const BackendSettings& s
   error = check_gpu_backend_settings(settings);
   if (!error.empty()) return nullptr;
   std::string why;
-  std::unique_ptr<gpu::ComputeBackend> compute = gpu::make_vulkan_compute_backend(settings.method, why);
+  std::unique_ptr<gpu::ComputeBackend> compute = gpu::make_vulkan_backend(settings.method, why);
   if (!compute) {
     error = "the vulkan backend cannot start: " + why;
     return nullptr;

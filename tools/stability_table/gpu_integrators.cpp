@@ -148,7 +148,7 @@ std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<Sta
                                                      gpu::make_gl_compute_backend, "gl")
                                        : not_run(kGlslOnOpenGlLegendreName, max_order, not_asked));
   integrators.push_back(options.vulkan ? run_backend(kGlslOnVulkanLegendreName, selected, options,
-                                                     gpu::make_vulkan_compute_backend, "vulkan")
+                                                     gpu::make_vulkan_backend, "vulkan")
                                        : not_run(kGlslOnVulkanLegendreName, max_order, not_asked));
 #else
   (void)cases;

@@ -1,9 +1,12 @@
 // The stability suite's GPU columns: the GLSL library's query shader (glsl/examples/
 // integrate_queries.comp, the Legendre integrator) on this machine's OpenGL and Vulkan drivers,
-// through host/gpu_compute's backends, with the loop budget those backends give CPU drivers
-// (SHCLIP_SMALL_POLYGON_LOOP_BUDGET, glsl/README.md). Every case and order is answered in one
+// through host/gpu_compute's backends (Vulkan: gpu::make_vulkan_backend, which on lavapipe answers
+// in the fragment shader integrate_queries.frag), with the loop budget those backends give CPU
+// drivers (SHCLIP_SMALL_POLYGON_LOOP_BUDGET, glsl/README.md). Every case and order is answered in one
 // dispatch per backend, up front (one shader compile per backend); each case's queries start a
-// new SIMD group of 8 invocations (padded), so no case shares a group's loop counter with another.
+// new SIMD group of 8 invocations (padded), so no case shares a group's loop counter with another
+// (in a compute dispatch; the fragment shader's pixels are grouped by the rasteriser, whose blocks
+// span rows, so there the budget alone keeps each invocation within the driver's limit).
 #pragma once
 
 #include <functional>

@@ -31,8 +31,8 @@ namespace {
 using namespace shclip::testing;
 
 // The GPU columns' default largest order: the float target's 16. The shaders go to 24, but a CPU
-// driver's compile grows with the order tier: lavapipe took more than 15 minutes (2 busy cores)
-// for the order-16, 32-vertex tier of integrate_queries.comp.
+// driver's compile grows with the order tier: llvmpipe takes ~13 minutes for the order-16,
+// 32-vertex tier of integrate_queries.comp without its disk cache.
 constexpr int kDefaultGpuMaxOrder = 16;
 
 // The order ranges shown per precision.
@@ -104,9 +104,11 @@ std::string gpu_section(const StabilitySuite& suite) {
            "column shows what the rule gives). Where they miss the float target it is that fallback: their "
            "figures there are those of the C++ float `legendre, boundary formulas only` column, and the test "
            "`stability_gpu_known_gap` (label known-gap) asserts them. A CPU driver compiles the order-16, "
-           "32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache, lavapipe more than 15 "
-           "on a loaded 2-core machine): `--gpu-backends` picks the columns run, `--gpu-max-order` their "
-           "orders.\n";
+           "32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache): `--gpu-backends` "
+           "picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan column answers the "
+           "same queries in a fragment shader (glsl/examples/integrate_queries.frag; its device line says so), "
+           "since lavapipe compiles the compute shader for over 20 minutes per tier (glsl/README.md, \"Vulkan "
+           "(lavapipe): where the time goes\"); on llvmpipe the OpenGL compute and fragment shaders agree bit for bit (tests/parity).\n";
   out << "\n";
   return out.str();
 }

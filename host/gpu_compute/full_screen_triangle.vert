@@ -1,0 +1,8 @@
+// The Vulkan fragment backend's one triangle over the whole target (vulkan_fragment.cpp): vertices
+// (-1,-1), (3,-1), (-1,3) in clip space, from gl_VertexIndex alone (no vertex buffer).
+#version 450
+
+void main() {
+  vec2 corner = vec2(float((gl_VertexIndex << 1) & 2), float(gl_VertexIndex & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
