@@ -139,8 +139,9 @@ std::unique_ptr<ComputeBackend> make_gl_fragment_backend(IntegrationMethod metho
 // Its device_description() ends in " (fragment shader)".
 std::unique_ptr<ComputeBackend> make_vulkan_fragment_backend(IntegrationMethod method, std::string& error);
 // Vulkan as the CLI (--backend vulkan) and the stability table take it: the compute backend, but
-// on a CPU driver (lavapipe) the fragment backend, since the compute pipeline compiles there for
-// over 20 minutes per shader tier. The environment variable SHCLIP_VULKAN_QUERY_STAGE (compute or
+// on a CPU driver (lavapipe) the fragment backend, since the compute pipeline's 32-vertex tiers
+// compile there for over 20 minutes each (1,312 CPU s at order 4; the order-8, 8-vertex tier
+// takes minutes either way: glsl/README.md). The environment variable SHCLIP_VULKAN_QUERY_STAGE (compute or
 // fragment) overrides the choice; another value is an error.
 std::unique_ptr<ComputeBackend> make_vulkan_backend(IntegrationMethod method, std::string& error);
 

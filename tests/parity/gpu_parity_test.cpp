@@ -153,24 +153,52 @@ std::unique_ptr<shclip::gpu::ComputeBackend> start_backend(const std::string& ki
   return shclip::gpu::make_vulkan_compute_backend(method, error);
 }
 
-// Lavapipe (Mesa 22.3, LLVM 15) compiles the compute shader for over 20 minutes per tier (1,312 CPU
-// seconds at order 4 with 32 vertices: LLVM's coroutine frame building, glsl/README.md); the Vulkan
-// fragment backend runs the same queries there. Set SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER=1 to
-// run the compute shader on lavapipe anyway (hours).
+// Lavapipe (Mesa 22.3, LLVM 15) compiles the compute shader slowly (LLVM's coroutine frame
+// building, glsl/README.md): 1,312 CPU s at order 4 with 32 vertices, 225 s for the order-8,
+// 8-vertex tier; the full set's order-16 tier was not measured (expect most of an hour). The
+// fragment tests cover Vulkan there, and the quick set runs the compute shader too. Set
+// SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER=1 to run the full set's compute shader on lavapipe.
 bool skips_vulkan_compute_here(const shclip::gpu::ComputeBackend& backend) {
   return shclip::gpu::is_cpu_driver(backend.device_description()) &&
          !std::getenv("SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER");
 }
 
-const std::vector<Case>& legendre_cases() {
-  static const std::vector<Case> cases = make_cases(kQueryCount, kMaxTestOrder, 20240601);
-  return cases;
+// A set of cases and the outcomes of the backends that ran them in this process (the agreement
+// tests compare those).
+struct ParitySet {
+  int max_order = kMaxTestOrder;
+  std::vector<Case> cases;
+  std::map<std::string, Outcome> outcomes;
+  bool has_known_gaps = false;  // kParityKnownGaps's query numbers refer to this set's cases
+  // Run Vulkan's compute shader on a CPU driver too (the quick set's one tier: ~3 minutes on
+  // lavapipe, against over 20 for a 32-vertex tier).
+  bool vulkan_compute_on_cpu_drivers = false;
+};
+
+// The full set: kQueryCount cases, orders 1..16, polygons of 3 to 8 vertices (the order-8 and order-16
+// shader tiers of 8 vertices).
+ParitySet& full_set() {
+  static ParitySet set{kMaxTestOrder, make_cases(kQueryCount, kMaxTestOrder, 20240601), {}, true, false};
+  return set;
 }
 
-std::map<std::string, Outcome>& outcomes() {
-  static std::map<std::string, Outcome> results;
-  return results;
+// The quick set (gpu_parity_quick, in every test run): 1,024 cases of the same kinds, orders 1..8,
+// polygons of up to 8 vertices, so that each backend compiles one shader tier (order 8, 8 vertices).
+constexpr int kQuickQueryCount = 1024, kQuickMaxOrder = 8;
+ParitySet& quick_set() {
+  static ParitySet set = [] {
+    ParitySet quick;
+    quick.max_order = kQuickMaxOrder;
+    quick.vulkan_compute_on_cpu_drivers = true;
+    for (Case& c : make_cases(4 * kQuickQueryCount, kQuickMaxOrder, 20261221))
+      if (c.polygon.size() <= 8 && quick.cases.size() < kQuickQueryCount) quick.cases.push_back(std::move(c));
+    return quick;
+  }();
+  return set;
 }
+
+const std::vector<Case>& legendre_cases() { return full_set().cases; }
+std::map<std::string, Outcome>& outcomes() { return full_set().outcomes; }
 
 // Queries where a CPU driver misses the 1e-5 target, with the figure reached there (llvmpipe, Mesa
 // 22.3.6, 2026-12-20). Query 7246, order 15: a thin clipped triangle (0.068 sr, radius 0.385 about
@@ -202,19 +230,21 @@ bool is_known_gap(const std::string& kind, const std::string& device, std::size_
     GTEST_SKIP() << kind << " cannot start: " << start_error;                                       \
   }
 
-void check_legendre(const std::string& kind) {
+void check_legendre(const std::string& kind, ParitySet& set = full_set()) {
   START_OR_SKIP(backend, kind, IntegrationMethod::legendre);
-  if (kind == "vulkan" && skips_vulkan_compute_here(*backend))
+  if (kind == "vulkan" && !set.vulkan_compute_on_cpu_drivers && skips_vulkan_compute_here(*backend))
     GTEST_SKIP() << "the compute shader on " << backend->device_description()
-                 << " compiles for over 20 minutes per tier; VulkanFragmentShaderMatchesDoubleReference covers Vulkan here";
-  const std::vector<Case>& cases = legendre_cases();
+                 << " compiles slowly (225 s at order 8, the order-16 tier not measured; glsl/README.md); the "
+                    "vulkan-fragment tests cover Vulkan here";
+  const std::vector<Case>& cases = set.cases;
+  const int max_order = set.max_order;
   const auto start = std::chrono::steady_clock::now();
   Outcome out = run_cases(*backend, cases);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %s; setup %.3f s, shader compiles %.2f s, %d queries in %.2f s in all\n", kind.c_str(),
+  std::printf("%s: %s; setup %.3f s, shader compiles %.2f s, %zu queries in %.2f s in all\n", kind.c_str(),
               backend->device_description().c_str(), backend->setup_seconds(), backend->compile_seconds(),
-              kQueryCount, total);
-  std::vector<double> worst(kMaxTestOrder + 1, 0.0);
+              cases.size(), total);
+  std::vector<double> worst(max_order + 1, 0.0);
   double worst_solid_angle = 0, worst_coefficients = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
@@ -225,27 +255,27 @@ void check_legendre(const std::string& kind) {
     if (!c.coefficients.empty() && c.solid_angle != 0)
       worst_coefficients = std::max(worst_coefficients, std::fabs(out.coefficient_integral[i] - c.coefficient_integral) /
                                                             (std::fabs(c.solid_angle) * c.coefficient_scale));
-    if (is_known_gap(kind, backend->device_description(), i)) continue;  // KnownGap.* below
+    if (set.has_known_gaps && is_known_gap(kind, backend->device_description(), i)) continue;  // KnownGap.* below
     EXPECT_LE(e, 1e-5) << kind << " query " << i << " order " << c.order;
   }
   std::printf("%s Legendre float error (max |basis - ref| / |solid angle|) per order:\n", kind.c_str());
-  for (int n = 1; n <= kMaxTestOrder; ++n) std::printf("  order %2d: %.2e\n", n, worst[n]);
+  for (int n = 1; n <= max_order; ++n) std::printf("  order %2d: %.2e\n", n, worst[n]);
   std::printf("  solid angle rel. error %.2e; SH-vector integral error / (|Omega| sum|c|) %.2e\n", worst_solid_angle,
               worst_coefficients);
   EXPECT_LE(worst_coefficients, 1e-5);
-  outcomes()[kind] = std::move(out);
+  set.outcomes[kind] = std::move(out);
 }
 
 TEST(GpuParity, OpenGlLegendreMatchesDoubleReference) { check_legendre("gl"); }
 TEST(GpuParity, VulkanLegendreMatchesDoubleReference) { check_legendre("vulkan"); }
 
 // The same cases through two backends: worst basis difference over the solid angle <= 1e-5.
-void check_agreement(const std::string& a_kind, const std::string& b_kind) {
-  if (!outcomes().count(a_kind) || !outcomes().count(b_kind))
+void check_agreement(const std::string& a_kind, const std::string& b_kind, ParitySet& set = full_set()) {
+  if (!set.outcomes.count(a_kind) || !set.outcomes.count(b_kind))
     GTEST_SKIP() << "needs the results of " << a_kind << " and " << b_kind;
-  const Outcome& a = outcomes()[a_kind];
-  const Outcome& b = outcomes()[b_kind];
-  const std::vector<Case>& cases = legendre_cases();
+  const Outcome& a = set.outcomes[a_kind];
+  const Outcome& b = set.outcomes[b_kind];
+  const std::vector<Case>& cases = set.cases;
   double worst = 0, worst_lobe = 0;
   std::size_t identical = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -344,6 +374,18 @@ void check_zhf(std::string kind) {
 
 TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnOpenGl) { check_zhf("gl"); }
 TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnVulkan) { check_zhf("vulkan"); }
+
+// The quick set through each backend (the OpenGL and Vulkan compute and fragment shaders), against
+// the double reference at 1e-5 and against each other: one shader tier per backend (order 8, 8
+// vertices), about 8 minutes on 2 cores with cold caches, most of it lavapipe's two compiles.
+TEST(QuickParity, OpenGlCompute) { check_legendre("gl", quick_set()); }
+TEST(QuickParity, OpenGlFragment) { check_legendre("gl-fragment", quick_set()); }
+TEST(QuickParity, VulkanCompute) { check_legendre("vulkan", quick_set()); }
+TEST(QuickParity, VulkanFragment) { check_legendre("vulkan-fragment", quick_set()); }
+TEST(QuickParity, OpenGlComputeAndFragmentAgree) { check_agreement("gl", "gl-fragment", quick_set()); }
+TEST(QuickParity, OpenGlAndVulkanAgree) { check_agreement("gl", "vulkan", quick_set()); }
+TEST(QuickParity, OpenGlAndVulkanFragmentShadersAgree) { check_agreement("gl-fragment", "vulkan-fragment", quick_set()); }
+TEST(QuickParity, VulkanComputeAndFragmentAgree) { check_agreement("vulkan", "vulkan-fragment", quick_set()); }
 
 // make_vulkan_backend's choice of stage (no shader is compiled: the backends compile on first use).
 TEST(VulkanBackendChoice, TheEnvironmentVariableChoosesTheStageAndACpuDriverGetsTheFragmentShader) {

@@ -80,7 +80,7 @@ Options (also as --option=value):
                               vulkan  the same shader as SPIR-V on Vulkan 1.1 (the first real
                                       GPU, else lavapipe; on lavapipe the same queries
                                       in a fragment shader, since its compute pipeline
-                                      compiles for over 20 minutes per tier;
+                                      compiles for over 20 minutes per 32-vertex tier;
                                       SHCLIP_VULKAN_QUERY_STAGE=compute|fragment
                                       chooses).
                             The GPU backends compute in float only (--precision double is

@@ -107,7 +107,7 @@ std::string gpu_section(const StabilitySuite& suite) {
            "32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache): `--gpu-backends` "
            "picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan column answers the "
            "same queries in a fragment shader (glsl/examples/integrate_queries.frag; its device line says so), "
-           "since lavapipe compiles the compute shader for over 20 minutes per tier (glsl/README.md, \"Vulkan "
+           "since lavapipe compiles the compute shader for over 20 minutes per 32-vertex tier (glsl/README.md, \"Vulkan "
            "(lavapipe): where the time goes\"); on llvmpipe the OpenGL compute and fragment shaders agree bit for bit (tests/parity).\n";
   out << "\n";
   return out.str();
