@@ -66,10 +66,13 @@ if(SHCLIP_BUILD_TESTS)
   target_compile_definitions(ltc_accuracy_test PRIVATE ${SHCLIP_LTC_TABLE_DEFINITION} SHCLIP_LTC_ACCURACY_SUITE)
   target_link_libraries(ltc_accuracy_test PRIVATE shclip GTest::gtest_main)
   gtest_discover_tests(ltc_accuracy_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
-  # The accuracy suite: both integrators against the ground truth on random polygons.
+  # The accuracy suite: both integrators against the ground truth on random polygons. One process
+  # for all its cases: they share one study (minutes on every core), which a process per case
+  # would compute three times over.
   add_executable(accuracy_test accuracy_test.cpp)
   target_link_libraries(accuracy_test PRIVATE shclip_testing GTest::gtest_main)
-  gtest_discover_tests(accuracy_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)
+  add_test(NAME accuracy_study COMMAND accuracy_test)
+  set_tests_properties(accuracy_study PROPERTIES LABELS accuracy TIMEOUT 1200 PROCESSORS 2 COST 400)
   add_executable(zhf_papers_code_test zhf_papers_code_test.cpp)
   target_link_libraries(zhf_papers_code_test PRIVATE shclip GTest::gtest_main)
   gtest_discover_tests(zhf_papers_code_test PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: installs the packages, builds (Release), runs ctest, then builds and runs the
-# unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+# unit and CLI tests once more under AddressSanitizer + UndefinedBehaviorSanitizer (building only
+# the programs those tests run: scripts/test-targets.py).
 # Usage: scripts/run-tests.sh            (from anywhere; build trees go to build/ and build-sanitize/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +19,7 @@ ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 1500
 echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHCLIP_SANITIZE=ON \
   -DSHCLIP_BUILD_BENCHMARKS=OFF
-cmake --build build-sanitize --parallel "$jobs"
+sanitizer_targets=$(scripts/test-targets.py build "unit|cli" build-sanitize)
+cmake --build build-sanitize --parallel "$jobs" --target $sanitizer_targets
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -L "unit|cli"

@@ -14,7 +14,7 @@ target_compile_definitions(golden_image_test PRIVATE
   SHCLIP_GOLDEN_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/images")
 # One process for every case, so each shader variant is compiled once per scene, not per case.
 add_test(NAME golden_images COMMAND golden_image_test)
-set_tests_properties(golden_images PROPERTIES LABELS render TIMEOUT 900)
+set_tests_properties(golden_images PROPERTIES LABELS render TIMEOUT 900 COST 300)
 add_custom_target(shclip-regenerate-goldens
   COMMAND ${CMAKE_COMMAND} -E env SHCLIP_REGENERATE_GOLDENS=1 $<TARGET_FILE:golden_image_test>
           --gtest_filter=EveryAssetSceneAndMethod/*

@@ -20,7 +20,7 @@ add_executable(gpu_parity_test gpu_parity_test.cpp)
 target_link_libraries(gpu_parity_test PRIVATE shclip_gpu_compute shclip_testing GTest::gtest_main)
 target_compile_options(gpu_parity_test PRIVATE -Wall -Wextra -Wpedantic)
 add_test(NAME gpu_parity_quick COMMAND gpu_parity_test --gtest_filter=QuickParity.*)
-set_tests_properties(gpu_parity_quick PROPERTIES LABELS parity TIMEOUT 1200
+set_tests_properties(gpu_parity_quick PROPERTIES LABELS parity TIMEOUT 1200 COST 500
                      ENVIRONMENT "LP_NUM_THREADS=2;SHCLIP_REQUIRE_GPU_BACKENDS=1")
 # The Vulkan backend's choice of shader stage (seconds: nothing is compiled).
 add_test(NAME gpu_vulkan_backend_choice COMMAND gpu_parity_test --gtest_filter=VulkanBackendChoice.*)
