@@ -42,19 +42,35 @@ shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/full_screen_triangl
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.frag kRenderLightingFragmentSource render_shader_sources)
 shclip_embed_glsl_shader(${CMAKE_CURRENT_SOURCE_DIR}/shaders/ray_march.frag kRenderRayMarchFragmentSource render_shader_sources)
 
-shclip_add_host_library(shclip_host_render
-  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp portal_render_data.cpp
-  lighting_shader_variant.cpp gl_deferred_renderer.cpp scene_material_orders.cpp
-  error_heat_map.cpp roughness_range.cpp shadow_rays.cpp
+# What both OpenGL renderer builds and the Vulkan renderer share: the shaders' text, the scene's
+# GPU data, the shader variants, the frame times.
+shclip_add_host_library(shclip_host_render_common
+  shading_method.cpp light_polygon_triangulation.cpp render_scene_data.cpp
+  lighting_shader_variant.cpp scene_material_orders.cpp gl_render_result.cpp
+  error_heat_map.cpp roughness_range.cpp
   ${render_shader_sources})
-add_library(shclip::host_render ALIAS shclip_host_render)
-target_link_libraries(shclip_host_render PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh
+target_link_libraries(shclip_host_render_common PUBLIC shclip_gpu_compute shclip_host_reference shclip_host_brdf_sh
                       shclip_host_features)
-target_compile_definitions(shclip_host_render PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(shclip_host_render_common PRIVATE SHCLIP_ASSETS_DIRECTORY="${PROJECT_SOURCE_DIR}/assets")
+# The OpenGL deferred renderer with the scene effects (emitters, portals, medium, shadows).
+shclip_add_host_library(shclip_host_render gl_deferred_renderer.cpp portal_render_data.cpp shadow_rays.cpp)
+add_library(shclip::host_render ALIAS shclip_host_render)
+target_link_libraries(shclip_host_render PUBLIC shclip_host_render_common)
+# The same renderer built without them (SHCLIP_RENDER_EFFECTS=0, gl_deferred_renderer.cpp): it
+# draws polygon-light scenes only and fails on a scene that calls for an effect. The benchmark
+# times an effect-free scene with both (tools/bench: issue 7's "the effect-capable build costs
+# that scene nothing").
+shclip_add_host_library(shclip_host_render_polygon_lights gl_deferred_renderer.cpp)
+target_link_libraries(shclip_host_render_polygon_lights PUBLIC shclip_host_render_common)
+target_compile_definitions(shclip_host_render_polygon_lights PRIVATE SHCLIP_RENDER_EFFECTS=0)
 
 add_executable(shclip-render render_main.cpp)
 target_compile_options(shclip-render PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(shclip-render PRIVATE shclip_host_render)
+# shclip-render built on the renderer without the scene effects (same options and output).
+add_executable(shclip-render-polygon-lights render_main.cpp)
+target_compile_options(shclip-render-polygon-lights PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(shclip-render-polygon-lights PRIVATE shclip_host_render_polygon_lights)
 
 # Tests. The CPU-only ones through the host helper (label unit); the OpenGL ones (label render:
 # shader compiles on llvmpipe, a CPU reference at 64x36) the same way with their own label and a
@@ -78,8 +94,9 @@ if(SHCLIP_BUILD_TESTS)
     target_compile_definitions(${test_name} PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")
     gtest_discover_tests(${test_name} PROPERTIES LABELS render TIMEOUT 900 DISCOVERY_TIMEOUT 60)
   endforeach()
-  target_compile_definitions(render_tool_test PRIVATE SHCLIP_RENDER_PATH="$<TARGET_FILE:shclip-render>")
-  add_dependencies(render_tool_test shclip-render)
+  target_compile_definitions(render_tool_test PRIVATE SHCLIP_RENDER_PATH="$<TARGET_FILE:shclip-render>"
+                             SHCLIP_RENDER_POLYGON_LIGHTS_PATH="$<TARGET_FILE:shclip-render-polygon-lights>")
+  add_dependencies(render_tool_test shclip-render shclip-render-polygon-lights)
 endif()
 
 # ---- The Vulkan backend (vulkan_deferred_renderer.h): the same shaders compiled to SPIR-V at build
@@ -143,16 +160,17 @@ file(CONFIGURE OUTPUT ${render_generated}/vulkan_render_spirv_table.inc CONTENT 
 shclip_add_host_library(shclip_host_render_vulkan vulkan_deferred_renderer.cpp vulkan_render_shaders.cpp
                         ${vulkan_render_spirv_headers})
 target_include_directories(shclip_host_render_vulkan PRIVATE ${render_generated})
-target_link_libraries(shclip_host_render_vulkan PUBLIC shclip_host_render PRIVATE Vulkan::Vulkan)
+target_link_libraries(shclip_host_render_vulkan PUBLIC shclip_host_render_common PRIVATE Vulkan::Vulkan)
 string(REPLACE ";" " " vulkan_render_features_text "${vulkan_render_features}")
 target_compile_definitions(shclip_host_render_vulkan PRIVATE ${vulkan_render_brdf_sh_grid}
                            SHCLIP_VULKAN_RENDER_FEATURE_DEFINES="${vulkan_render_features_text}")
 # Vulkan structs are zero-initialised from their sType alone ({VK_STRUCTURE_TYPE_...}).
 set_source_files_properties(vulkan_deferred_renderer.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_link_libraries(shclip-render PRIVATE shclip_host_render_vulkan)
+target_link_libraries(shclip-render-polygon-lights PRIVATE shclip_host_render_vulkan)
 if(SHCLIP_BUILD_TESTS)
   add_executable(vulkan_deferred_renderer_test vulkan_deferred_renderer_test.cpp)
-  target_link_libraries(vulkan_deferred_renderer_test PRIVATE shclip_host_render_vulkan GTest::gtest_main)
+  target_link_libraries(vulkan_deferred_renderer_test PRIVATE shclip_host_render_vulkan shclip_host_render GTest::gtest_main)
   target_compile_definitions(vulkan_deferred_renderer_test PRIVATE SHCLIP_SCENES_DIRECTORY="${PROJECT_SOURCE_DIR}/assets/scenes")
   gtest_discover_tests(vulkan_deferred_renderer_test PROPERTIES LABELS render TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 endif()

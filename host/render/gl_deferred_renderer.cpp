@@ -1,5 +1,14 @@
 #include "gl_deferred_renderer.h"
 
+// SHCLIP_RENDER_EFFECTS (1 unless the build says 0): 0 compiles this renderer without the scene
+// effects (band-limited emitters, portals, a medium, shadows): their buffers, passes, uniforms and
+// checks below are left out, and the plan of a scene that calls for one fails. That build is
+// shclip-render-polygon-lights (CMakeLists.txt), against which the benchmark compares the frame
+// time of an effect-free scene (issue 7: the effect-capable build must cost it nothing).
+#ifndef SHCLIP_RENDER_EFFECTS
+#define SHCLIP_RENDER_EFFECTS 1
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,10 +26,12 @@
 #include "brdf_sh_table.h"
 #include "gpu_compute.h"
 #include "lighting_shader_variant.h"
-#include "portal_render_data.h"
-#include "shclip/spherical_harmonic_product.h"
 #include "render_scene_data.h"
+#if SHCLIP_RENDER_EFFECTS
+#include "portal_render_data.h"
 #include "shadow_rays.h"
+#include "shclip/spherical_harmonic_product.h"
+#endif
 #include "shclip/errors.h"
 #include "shclip/ltc.h"
 #include "shclip/zonal_lobes.h"
@@ -37,13 +48,6 @@ namespace {
 
 constexpr int kGbufferTargetCount = 4;
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
-
 std::string float_literal(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.9g", value);
@@ -52,6 +56,7 @@ std::string float_literal(double value) {
   return text;
 }
 
+#if SHCLIP_RENDER_EFFECTS  // the effects' tables (triple products, the portals' phase products)
 // The bits of a float, for a std430 table of 32-bit words.
 std::int32_t float_bits(float value) {
   std::int32_t bits;
@@ -71,6 +76,7 @@ unsigned static_storage_buffer(const gpu::GlFunctions& gl, std::vector<std::int3
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   return buffer;
 }
+#endif
 
 }  // namespace
 
@@ -86,22 +92,6 @@ int medium_march_steps_for_driver(int requested, int light_count, int max_vertic
                            : max_vertices * (portal_order + 10)) +
            portal_order * portal_order + 32);
   return static_cast<int>(std::max(1LL, std::min<long long>(requested, budget / per_step)));
-}
-
-double GlRenderResult::median_frame_milliseconds() const {
-  std::vector<double> values;
-  for (const GlFrameTimes& frame : frames) values.push_back(frame.frame_milliseconds);
-  return median(values);
-}
-double GlRenderResult::median_lighting_milliseconds() const {
-  std::vector<double> values;
-  for (const GlFrameTimes& frame : frames) values.push_back(frame.lighting_milliseconds);
-  return median(values);
-}
-double GlRenderResult::median_wall_milliseconds() const {
-  std::vector<double> values;
-  for (const GlFrameTimes& frame : frames) values.push_back(frame.wall_milliseconds);
-  return median(values);
 }
 
 namespace {
@@ -132,11 +122,12 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
                        " (both must be positive)");
   // The effects the scene calls for: the lighting shader's feature #defines; an effect not drawn
   // yet is an error before any GL work (host/features/render_plan.h).
-  // The OpenGL renderer also draws band-limited emitters (with the sh methods).
   SceneFeatureSet drawn = deferred_renderer_features();
+  const SceneFeatureSet scene_features = derive_scene_features(scene);
+#if SHCLIP_RENDER_EFFECTS
+  // The OpenGL renderer also draws band-limited emitters (with the sh methods).
   drawn.add(SceneFeature::emitters);
   drawn.add(SceneFeature::medium);  // with the sh methods (render)
-  const SceneFeatureSet scene_features = derive_scene_features(scene);
   drawn.add(SceneFeature::portals);  // with the sh methods (render), in a medium too
   if (options.shadows && scene_features.has(SceneFeature::shadows)) {
     // Shadows with sh, sh-legendre and mc (draws_shadows), band-limited emitters included (the
@@ -150,7 +141,12 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     drawn.add(SceneFeature::shadows);
   }
   plan_ = make_renderer_plan(scene_features, drawn, "the OpenGL deferred renderer");
+#else
+  plan_ = make_renderer_plan(scene_features, drawn,
+                             "the OpenGL deferred renderer built without the scene effects (SHCLIP_RENDER_EFFECTS=0)");
+#endif
   check_material_orders(scene, plan_, options.material_orders, kMaximumShOrder);
+#if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
       emission_order_ = std::max(emission_order_, static_cast<int>(light.emission_profile.size()));
@@ -164,6 +160,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     environments = load_portal_environments(scene);
     environment_weights = environment_lobe_weight_texels(environments, options.environment_order);
   }
+#endif
   std::string error;
   context_ = gpu::GlContext::create(error);
   if (!context_) throw std::runtime_error("no OpenGL 4.5 context: " + error);
@@ -222,6 +219,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     gl.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(orders.size() * sizeof(std::int32_t)),
                   orders.data(), GL_STATIC_DRAW);
   }
+#if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::emitters)) {
     // lighting.frag's std430 EmissionProfile: the front normal (vec4), then 16 Legendre
     // coefficients (a uniform light: 1, 0, ...).
@@ -266,6 +264,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
                     values[b]->data(), GL_STATIC_DRAW);
     }
   }
+#endif
   const std::vector<float>& brdf_values = brdf_table.gpu_buffer_values();
   gl.GenBuffers(1, &brdf_sh_buffer_);
   gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, brdf_sh_buffer_);
@@ -301,10 +300,12 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   make_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
   make_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
   make_target(monte_carlo_history_texture_, GL_RGBA32F, GL_RGBA);
+#if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::medium)) {
     make_target(medium_texture_, GL_RGBA32F, GL_RGBA);
     medium_region_ = medium_region(scene);
   }
+#endif
   gl.BindTexture(GL_TEXTURE_2D, 0);
 
   gl.GenFramebuffers(1, &gbuffer_framebuffer_);
@@ -379,6 +380,8 @@ GlDeferredRenderer::~GlDeferredRenderer() {
 
 const std::string& GlDeferredRenderer::device_description() const { return context_->description(); }
 
+bool GlDeferredRenderer::built_with_effects() { return SHCLIP_RENDER_EFFECTS != 0; }
+
 bool GlDeferredRenderer::draws_shadows(ShadingMethod method) const {
   return plan_.features.has(SceneFeature::shadows) &&
          (method == ShadingMethod::sh || method == ShadingMethod::sh_legendre || method == ShadingMethod::mc);
@@ -414,6 +417,7 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
                              (order ? ", order " + std::to_string(order) : std::string()) + "): " + error);
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lighting_programs_.emplace(key, program);
+#if SHCLIP_RENDER_EFFECTS
   if ((plan_.features.has(SceneFeature::emitters) || plan_.features.has(SceneFeature::portals)) &&
       shading_method_uses_order(method) && !triple_product_buffers_.count(order)) {
     // The triple products G(k, i, j), k < order^2 (BRDF), i < (order + M - 1)^2 (polygon),
@@ -432,8 +436,11 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
     }
     triple_product_buffers_[order] = {static_storage_buffer(context_->gl(), std::move(words)), kept};
   }
+#endif
   return program;
 }
+
+#if SHCLIP_RENDER_EFFECTS
 
 unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds) {
   const auto key = std::make_tuple(method, order, steps);
@@ -528,6 +535,7 @@ void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps) 
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindVertexArray(0);
 }
+#endif  // SHCLIP_RENDER_EFFECTS: the ray-march pass
 
 void GlDeferredRenderer::draw_gbuffer() {
   const gpu::GlFunctions& gl = context_->gl();
@@ -578,6 +586,7 @@ void GlDeferredRenderer::draw_gbuffer() {
   gl.Uniform1f(roughness, 0.0f);
   gl.Uniform3f(specular, 0.0f, 0.0f, 0.0f);
   gl.Uniform1f(exponent, 0.0f);
+#if SHCLIP_RENDER_EFFECTS
   // Band-limited emitters' profiles (gbuffer.frag; locations -1, no-ops, without the feature).
   const glm::dvec3 eye = scene_.camera.position();
   gl.Uniform3f(gl.GetUniformLocation(gbuffer_program_, "camera_position"), static_cast<float>(eye.x),
@@ -585,9 +594,11 @@ void GlDeferredRenderer::draw_gbuffer() {
   const GLint emitter_normal = gl.GetUniformLocation(gbuffer_program_, "emitter_normal");
   const GLint profile_count = gl.GetUniformLocation(gbuffer_program_, "emission_profile_count");
   const GLint profile = gl.GetUniformLocation(gbuffer_program_, "emission_profile");
+#endif
   for (const MeshBuffers& mesh : lights_) {
     const PolygonLight& light = scene_.lights[static_cast<std::size_t>(mesh.material_index)];
     gl.Uniform1i(material_index, -1);
+#if SHCLIP_RENDER_EFFECTS
     gl.Uniform3f(emitter_normal, static_cast<float>(light.front_normal.x), static_cast<float>(light.front_normal.y),
                  static_cast<float>(light.front_normal.z));
     gl.Uniform1i(profile_count, static_cast<GLint>(light.emission_profile.size()));
@@ -595,6 +606,7 @@ void GlDeferredRenderer::draw_gbuffer() {
       const std::vector<float> coefficients(light.emission_profile.begin(), light.emission_profile.end());
       gl.Uniform1fv(profile, static_cast<GLsizei>(coefficients.size()), coefficients.data());
     }
+#endif
     // The radiance, rounded to float exactly as the reference rounds it.
     gl.Uniform3f(diffuse, static_cast<float>(light.radiance.x), static_cast<float>(light.radiance.y),
                  static_cast<float>(light.radiance.z));
@@ -628,6 +640,7 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_frame_index"), monte_carlo_frame);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_samples_per_frame"), monte_carlo_samples_per_frame_);
   gl.Uniform1i(gl.GetUniformLocation(program, "mc_first_frame"), monte_carlo_first_frame_);
+#if SHCLIP_RENDER_EFFECTS
   // Shadows (locations -1 without SHCLIP_FEATURE_SHADOWS): the BVH and the shadow rays' settings.
   if (shadow_bvh_buffers_[0]) {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, shadow_bvh_buffers_[0]);
@@ -639,12 +652,14 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   // The medium's extinction (location -1, a no-op, without SHCLIP_FEATURE_MEDIUM).
   gl.Uniform1f(gl.GetUniformLocation(program, "medium_extinction"),
                scene_.medium ? static_cast<float>(scene_.medium->extinction) : 0.0f);
+#endif
   gl.ActiveTexture(GL_TEXTURE6);
   gl.BindTexture(GL_TEXTURE_2D, monte_carlo_history_texture_);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, brdf_sh_buffer_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
   if (material_order_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, material_order_buffer_);
+#if SHCLIP_RENDER_EFFECTS
   // The emission profiles (the sh methods' SH product and the Monte Carlo estimator's samples).
   if (emission_profile_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
   if (const auto found = triple_product_buffers_.find(current_order_); found != triple_product_buffers_.end()) {
@@ -656,6 +671,7 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, environment_weight_buffer_);
     gl.Uniform1i(gl.GetUniformLocation(program, "portal_count"), static_cast<GLint>(scene_.portals.size()));
   }
+#endif
   gl.BindVertexArray(empty_vertex_array_);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindVertexArray(0);
@@ -691,6 +707,7 @@ RgbImage GlDeferredRenderer::read_radiance() {
 
 GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int frames) {
   check_render_request(method, order, frames, brdf_sh_order_);
+#if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::emitters) && !shading_method_uses_order(method) && method != ShadingMethod::mc)
     throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
@@ -704,16 +721,18 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     throw NotImplementedYet(std::string("the scene calls for medium: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
                             " method (a medium is drawn by sh and sh-legendre)");
-  current_order_ = order;
-  const bool progressive = method == ShadingMethod::mc || draws_shadows(method);
   if (draws_shadows(method))
     shadow_ray_max_steps_ = shadow_ray_max_steps(static_cast<int>(scene_.lights.size()), monte_carlo_samples_per_frame_,
                                                  gpu::is_cpu_driver(context_->description()));
+#endif
+  current_order_ = order;
+  const bool progressive = method == ShadingMethod::mc || draws_shadows(method);
   context_->make_current();
   const gpu::GlFunctions& gl = context_->gl();
   GlRenderResult result;
   bool new_variant = !lighting_programs_.count({method, shading_method_uses_order(method) ? order : 0});
   const unsigned program = lighting_program(method, order, result.compile_seconds);
+#if SHCLIP_RENDER_EFFECTS
   unsigned march_program = 0;
   int march_steps = 0;
   if (medium) {
@@ -730,11 +749,14 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     new_variant = new_variant || !ray_march_programs_.count({method, order, march_steps});
     march_program = ray_march_program(method, order, march_steps, result.compile_seconds);
   }
+#endif
   if (new_variant) {  // untimed: a driver may finish compiling at the first draw
     const auto start = std::chrono::steady_clock::now();
     draw_gbuffer();
     draw_lighting(program);
+#if SHCLIP_RENDER_EFFECTS
     if (medium) draw_ray_march(march_program, order, march_steps);
+#endif
     gl.Finish();
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -752,7 +774,9 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     gl.BeginQuery(GL_TIME_ELAPSED, queries_[2]);
     draw_lighting(program, frame);
     gl.EndQuery(GL_TIME_ELAPSED);
+#if SHCLIP_RENDER_EFFECTS
     if (medium) draw_ray_march(march_program, order, march_steps);
+#endif
     gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.Finish();
     GLuint64 frame_start = 0, frame_end = 0, lighting = 0;

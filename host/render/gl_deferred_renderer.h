@@ -130,6 +130,10 @@ class GlDeferredRenderer {
   // sh-legendre are progressive: the image is the running mean of the frames' control-variate
   // estimates (set_monte_carlo_samples_per_frame and set_monte_carlo_first_frame apply to them).
   bool draws_shadows(ShadingMethod method) const;
+  // False in the build without the scene effects (shclip-render-polygon-lights,
+  // SHCLIP_RENDER_EFFECTS=0 in gl_deferred_renderer.cpp), which draws polygon-light scenes only:
+  // shadows are dropped from its plan, and every other effect is an error.
+  static bool built_with_effects();
 
   // Renders `frames` frames (>= 1) with the method; the image is the last one's, for mc the mean
   // of the `frames` progressive frames (the same random numbers on every call). The

@@ -309,9 +309,11 @@ int main(int argc, char** argv) {
     const Scene& scene = loaded.scene;
     const std::string rendered = arguments.method == "diff" ? arguments.diff_of : arguments.method;
     const std::optional<ShadingMethod> rendered_method = parse_shading_method(rendered);
-    // Shadows: drawn by OpenGL's mc, sh and sh-legendre (GlDeferredRenderer::draws_shadows).
+    // Shadows: drawn by OpenGL's mc, sh and sh-legendre (GlDeferredRenderer::draws_shadows), in the
+    // build with the scene effects.
     const bool scene_has_shadows = derive_scene_features(scene).has(SceneFeature::shadows);
-    const bool shadowed = scene_has_shadows && arguments.shadows && arguments.backend == "gl" && rendered_method &&
+    const bool shadowed = scene_has_shadows && arguments.shadows && arguments.backend == "gl" &&
+                          GlDeferredRenderer::built_with_effects() && rendered_method &&
                           (*rendered_method == ShadingMethod::mc || *rendered_method == ShadingMethod::sh ||
                            *rendered_method == ShadingMethod::sh_legendre);
     if (scene_has_shadows && !shadowed)

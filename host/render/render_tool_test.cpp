@@ -1,6 +1,7 @@
 // End-to-end tests of shclip-render (SHCLIP_RENDER_PATH): --help, the usage errors and their exit
 // codes, and small renders whose files are read back (on the OpenGL context: they fail, never
-// skip, without one).
+// skip, without one); and of shclip-render-polygon-lights (SHCLIP_RENDER_POLYGON_LIGHTS_PATH), the
+// same tool built without the scene effects.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +19,9 @@
 
 #ifndef SHCLIP_RENDER_PATH
 #error "SHCLIP_RENDER_PATH must name the shclip-render binary"
+#endif
+#ifndef SHCLIP_RENDER_POLYGON_LIGHTS_PATH
+#error "SHCLIP_RENDER_POLYGON_LIGHTS_PATH must name the shclip-render-polygon-lights binary"
 #endif
 
 namespace shclip::host {
@@ -48,10 +52,11 @@ class RenderTool : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(directory_); }
 
-  // Runs the tool with the arguments (a shell word list) and captures its output.
-  ToolRun run(const std::string& arguments) const {
+  // Runs the tool (shclip-render unless another binary is given) with the arguments (a shell word
+  // list) and captures its output.
+  ToolRun run(const std::string& arguments, const std::string& binary = SHCLIP_RENDER_PATH) const {
     const fs::path out = directory_ / "stdout.txt", err = directory_ / "stderr.txt";
-    const std::string command = std::string("'") + SHCLIP_RENDER_PATH + "' " + arguments + " >'" + out.string() +
+    const std::string command = "'" + binary + "' " + arguments + " >'" + out.string() +
                                 "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     ToolRun result;
@@ -432,6 +437,44 @@ TEST_F(RenderTool, RejectsTheCombinedSceneWithShadowsAndItsEffectsElsewhere) {
   EXPECT_EQ(vulkan.exit_code, 1);
   EXPECT_NE(vulkan.err.find("not implemented yet in the Vulkan deferred renderer"), std::string::npos) << vulkan.err;
   EXPECT_FALSE(fs::exists(path("x.exr")));
+}
+
+}  // namespace
+}  // namespace shclip::host
+
+namespace shclip::host {
+namespace {
+
+// The build without the scene effects (SHCLIP_RENDER_EFFECTS=0; the benchmark times the
+// effect-free scene through both builds): the same image of that scene, bit for bit, for a
+// method with an order and for the progressive mc; a scene that calls for an effect is an error
+// that says why; a shadowing scene is drawn unshadowed, with shclip-render's warning.
+TEST_F(RenderTool, ThePolygonLightsBuildDrawsEffectFreeScenesAsTheFullBuildAndRejectsEffects) {
+  const std::string quad = "'" + std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf' --size 32x18 --quiet ";
+  for (const char* method : {"sh-legendre --order 3", "mc --frames 2"}) {
+    const ToolRun full = run(quad + "--method " + method + " --out '" + path("full.exr") + "'");
+    ASSERT_EQ(full.exit_code, 0) << method << ": " << full.err;
+    const ToolRun lean =
+        run(quad + "--method " + method + " --out '" + path("lean.exr") + "'", SHCLIP_RENDER_POLYGON_LIGHTS_PATH);
+    ASSERT_EQ(lean.exit_code, 0) << method << ": " << lean.err;
+    const RgbImage a = read_exr_image(path("full.exr")), b = read_exr_image(path("lean.exr"));
+    ASSERT_EQ(a.values.size(), b.values.size());
+    EXPECT_TRUE(a.values == b.values) << method << ": the two builds' images differ";
+  }
+  const ToolRun fog = run("'" + std::string(SHCLIP_SCENES_DIRECTORY) + "/fog_quad.gltf' --size 8x4 --quiet " +
+                              "--method sh-legendre --order 2 --out '" + path("fog.exr") + "'",
+                          SHCLIP_RENDER_POLYGON_LIGHTS_PATH);
+  EXPECT_EQ(fog.exit_code, 1);
+  EXPECT_NE(fog.err.find("the scene calls for medium: not implemented yet in the OpenGL deferred renderer built "
+                         "without the scene effects (SHCLIP_RENDER_EFFECTS=0)"),
+            std::string::npos)
+      << fog.err;
+  EXPECT_FALSE(fs::exists(path("fog.exr")));
+  const ToolRun board = run("'" + std::string(SHCLIP_SCENES_DIRECTORY) + "/shadow_board.gltf' --size 8x4 " +
+                                "--method sh-legendre --order 2 --out '" + path("board.exr") + "'",
+                            SHCLIP_RENDER_POLYGON_LIGHTS_PATH);
+  EXPECT_EQ(board.exit_code, 0) << board.err;
+  EXPECT_NE(board.err.find("draws the scene unshadowed"), std::string::npos) << board.err;
 }
 
 }  // namespace

@@ -13,10 +13,18 @@ the `shadows` feature stays in the sweep (which renders it with `--shadows off`,
 are unshadowed) and is also measured here, with `--shadows on` (the control variates: the SH
 integral plus the occluded residual's Monte Carlo estimate, traced against the scene's BVH in the
 lighting shader) against `--shadows off` (the plan without the visibility code).
+
+The effect-capable build against a build without the effects (measure_builds): the diffuse-only
+quad-light scene through shclip-render and through shclip-render-polygon-lights (the same tool
+built with SHCLIP_RENDER_EFFECTS=0: the OpenGL renderer's effect buffers, passes, uniforms and
+checks compiled out, host/render/gl_deferred_renderer.cpp), runs alternated, BUILD_REPEATS of each,
+BUILD_FRAMES frames at BUILD_SIZE. The ratio of the two medians says what being able to draw the
+effects costs a scene that calls for none (issue 7: it should be 1).
 """
 
 import json
 import os
+import statistics
 import subprocess
 
 import measure_gpu
@@ -26,6 +34,11 @@ ORDER = 6
 SIZE = "160x90"
 FRAMES = 3
 METHOD = "sh-legendre"
+# measure_builds: larger and longer than the effect rows (the two builds differ by little, if at all).
+BUILD_SCENE = "diffuse_quad.gltf"
+BUILD_SIZE = "320x180"
+BUILD_FRAMES = 10
+BUILD_REPEATS = 3
 
 
 def strip_medium(document):
@@ -143,3 +156,33 @@ def measure(renderer, scene_effects, work_dir, budget_s=None):
             row["ratio"] = row["with"]["frame_ms_median"] / row["without"]["frame_ms_median"]
         rows.append(row)
     return {"measured": bool(rows), "reason": "" if rows else "no asset scene has an effect", "rows": rows}
+
+
+def measure_builds(renderer, polygon_lights_renderer, scene, work_dir, repeats=BUILD_REPEATS):
+    """{"measured", "reason", "scene", "method", "order", "size", "frames", "with", "without",
+    "ratio"}: the scene through both builds, runs alternated (with, without, with, ...); "with" and
+    "without" hold each build's runs (measure_gpu.run_renderer records) and the median of their
+    per-run median frame times ("frame_ms_median"); ratio = with / without."""
+    result = {"measured": False, "reason": "", "scene": os.path.basename(scene), "method": METHOD, "order": ORDER,
+              "size": BUILD_SIZE, "frames": BUILD_FRAMES, "repeats": repeats}
+    for binary in (renderer, polygon_lights_renderer):
+        if not measure_gpu.executable(binary):
+            return dict(result, reason=f"no renderer at {binary}")
+    if not os.path.isfile(scene):
+        return dict(result, reason=f"no scene {scene}")
+    runs = {"with": [], "without": []}
+    for repeat in range(repeats):
+        for key, binary in (("with", renderer), ("without", polygon_lights_renderer)):
+            say(f"effects: {os.path.basename(scene)} through {os.path.basename(binary)} ({repeat + 1} of {repeats})")
+            record = measure_gpu.run_renderer(binary, scene, METHOD, ORDER, BUILD_SIZE, BUILD_FRAMES,
+                                              os.path.join(work_dir, f"build_{key}.exr"))
+            if not record.get("ok"):
+                return dict(result, reason=f"{os.path.basename(binary)} failed: {record.get('reason', '?')}")
+            runs[key].append(record)
+    for key in runs:
+        result[key] = {"runs": runs[key], "frame_ms_median": statistics.median([r["frame_ms_median"] for r in runs[key]]),
+                       "device": runs[key][0].get("device", "")}
+    if result["without"]["frame_ms_median"] > 0:
+        result["ratio"] = result["with"]["frame_ms_median"] / result["without"]["frame_ms_median"]
+    result["measured"] = True
+    return result

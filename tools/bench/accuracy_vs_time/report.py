@@ -406,6 +406,27 @@ def effects_section(effects):
         lines.append(f"| {row['scene']} | {row['effect']} | {with_run.get('method', '?')} {row['order']}, "
                      f"{row['size']} | {cell(with_run)} | {cell(without_run)} | "
                      f"{fmt_ratio(row['ratio']) if row.get('ratio') else '-'} |")
+    return lines + [""] + effect_free_build_lines(effects.get("builds"))
+
+
+def effect_free_build_lines(builds):
+    """The effect-free scene through the effect-capable build and a build without the effects."""
+    lines = ["### An effect-free scene: the effect-capable build against a build without the effects", ""]
+    if not builds or not builds.get("measured"):
+        reason = builds.get("reason", "?") if builds else "no build comparison in the results"
+        return lines + [f"Not measured: {reason}.", ""]
+    lines += [f"`{builds['scene']}` (polygon lights, diffuse: no effect) through `shclip-render` and through "
+              "`shclip-render-polygon-lights`, the same tool built with `SHCLIP_RENDER_EFFECTS=0` (the OpenGL "
+              "renderer's effect buffers, passes, uniforms and checks compiled out), "
+              f"{builds['method']} {builds['order']}, {builds['size']}, {builds['frames']} frames a run, "
+              f"{builds['repeats']} runs of each, alternated; the median of the runs' medians.", "",
+              "| scene | effect-capable build (ms/frame) | without the effects (ms/frame) | ratio | runs (ms/frame) |",
+              "|---|---|---|---|---|"]
+    runs = lambda key: ", ".join(fmt_ms(r.get("frame_ms_median")) for r in builds[key]["runs"])
+    lines.append(f"| {builds['scene']} | {fmt_ms(builds['with']['frame_ms_median'])} | "
+                 f"{fmt_ms(builds['without']['frame_ms_median'])} | "
+                 f"{fmt_ratio(builds['ratio']) if builds.get('ratio') else '-'} | "
+                 f"with: {runs('with')}; without: {runs('without')} |")
     return lines + [""]
 
 
@@ -558,6 +579,13 @@ def main(argv=None):
                 "reason": r.get("with", {}).get("reason") or r.get("without", {}).get("reason")}
                for r in effects.get("rows", [])],
               ["scene", "effect", "order", "size", "with_ms", "without_ms", "ratio", "reason"])
+    builds = effects.get("builds") or {}
+    write_csv(os.path.join(assets, "effect_free_build.csv"),
+              [{"scene": builds["scene"], "build": build, "run": k + 1, "order": builds["order"],
+                "size": builds["size"], "frames": builds["frames"], "frame_ms_median": run.get("frame_ms_median")}
+               for key, build in (("with", "shclip-render"), ("without", "shclip-render-polygon-lights"))
+               for k, run in enumerate(builds[key]["runs"])] if builds.get("measured") else [],
+              ["scene", "build", "run", "order", "size", "frames", "frame_ms_median"])
     write_csv(os.path.join(assets, "material_orders.csv"),
               [{"scene": r["scene"], "size": r["size"], "budget": r["budget"], "shader_order": r.get("shader_order"),
                 "orders": " ".join(f"{m['material']}={m['order']}" for m in r.get("materials", [])),
@@ -617,6 +645,10 @@ def main(argv=None):
         if meta.get(key):
             lines.append(f"- `{meta[key]}`")
     lines.append("")
+    if "nopt" in (meta.get("gallivm_perf") or ""):
+        lines += [f"**GALLIVM_PERF={meta['gallivm_perf']}**: the CPU drivers ran with LLVM's optimisation passes off "
+                  "(as scripts/run-tests.sh runs the tests, for quick shader compiles); their frame and compile "
+                  "times are not those of a normal run.", ""]
     if settings.get("quick"):
         lines += ["**Quick run** (`--quick`): a smoke test with few orders, polygons and repetitions; the "
                   "figures are not for comparison.", ""]

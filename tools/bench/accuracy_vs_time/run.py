@@ -40,11 +40,13 @@ SUBSET_ORDERS = [1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 28, 32, 36, 40]
 FULL_SETTINGS = {"orders": SUBSET_ORDERS, "min_time": 0.1, "repetitions": 3, "polygons": 500,
                  "sh_orders": list(range(2, 9)), "full_size": "1280x720", "full_size_scene": "room_spheres.gltf",
                  "error_size": "320x180", "frames": 3, "scenes": "all", "gpu_budget_s": None,
-                 "total_budget_s": 1140, "material_order_budgets": [0.1, 0.05], "material_orders_budget_s": 180}
+                 "total_budget_s": 1140, "material_order_budgets": [0.1, 0.05], "material_orders_budget_s": 180,
+                 "build_repeats": measure_effects.BUILD_REPEATS}
 QUICK_SETTINGS = {"orders": [2, 5, 10, 20], "min_time": 0.01, "repetitions": 2, "polygons": 10,
                   "sh_orders": [2, 5], "full_size": None, "full_size_scene": "room_spheres.gltf",
                   "error_size": "160x90", "frames": 1, "scenes": ["room_spheres.gltf"], "gpu_budget_s": 150,
-                  "total_budget_s": None, "material_order_budgets": [], "material_orders_budget_s": 0}
+                  "total_budget_s": None, "material_order_budgets": [], "material_orders_budget_s": 0,
+                  "build_repeats": 1}
 
 
 def gpu_time_budget(settings, elapsed_s):
@@ -172,9 +174,16 @@ def main():
             accuracy_reason = build(build_dir, ["shclip-accuracy-table"], args.jobs)
             if want_gpu and not args.renderer:
                 gpu_reason = build(build_dir, ["shclip-render"], args.jobs)
+                # The same tool without the scene effects (the effects section's build comparison).
+                if gpu_reason is None:
+                    build(build_dir, ["shclip-render-polygon-lights"], args.jobs)
             if want_gpu and not args.reference_renderer and gpu_reason is None:
                 gpu_reason = build(build_dir, ["shclip-render-reference"], args.jobs)
     meta["build_type"] = cmake_cache_value(build_dir, "CMAKE_BUILD_TYPE")
+    # Mesa's llvmpipe/lavapipe option (scripts/run-tests.sh sets nopt): the report says so if set.
+    meta["gallivm_perf"] = os.environ.get("GALLIVM_PERF", "")
+    if "nopt" in meta["gallivm_perf"]:
+        say("warning: GALLIVM_PERF=nopt: the CPU drivers' optimisation passes are off; timings are not representative")
     if meta["build_type"] and meta["build_type"] != "Release":
         say(f"warning: {build_dir} is a {meta['build_type']} build; timings want Release")
 
@@ -219,6 +228,10 @@ def main():
             scenes, scene_effects = measure_effects.split_scenes(renderer, scenes)
             say(f"effects: {len(scene_effects)} scene(s) with an effect")
             effects = measure_effects.measure(renderer, scene_effects, work)
+            effects["builds"] = measure_effects.measure_builds(
+                renderer, os.path.join(os.path.dirname(renderer), "shclip-render-polygon-lights"),
+                os.path.join(ROOT, "assets", "scenes", measure_effects.BUILD_SCENE), work,
+                repeats=settings["build_repeats"])
             say(f"GPU: {renderer} on {len(scenes)} scene(s)")
             meta["load_average_gpu_start"] = machine.load_average()
             gpu_budget = gpu_time_budget(settings, time.monotonic() - measuring_started)

@@ -235,6 +235,22 @@ class FakeRenderer(unittest.TestCase):
                       report.real_gpu_statement([{"device": "OpenGL 4.5 Mesa on llvmpipe (LLVM 15)"}]))
         self.assertEqual(report.real_gpu_statement([{"device": "NVIDIA H100"}]), "Hardware device(s): NVIDIA H100.")
 
+    def test_a_run_with_the_drivers_optimisation_off_says_so(self):
+        with tempfile.TemporaryDirectory() as work:
+            with open(os.path.join(DATA, "run.json"), encoding="utf-8") as f:
+                meta = json.load(f)
+            texts = []
+            for value in ("", "nopt"):
+                meta_json = os.path.join(work, f"run_{value or 'plain'}.json")
+                with open(meta_json, "w", encoding="utf-8") as f:
+                    json.dump(dict(meta, gallivm_perf=value), f)
+                out = os.path.join(work, value or "plain")
+                report.main(["--meta-json", meta_json, "--out-dir", out])
+                with open(os.path.join(out, "accuracy-vs-time.md"), encoding="utf-8") as f:
+                    texts.append(f.read())
+            self.assertNotIn("GALLIVM_PERF", texts[0])
+            self.assertIn("**GALLIVM_PERF=nopt**", texts[1])
+
     def test_range_parsing(self):
         self.assertTrue(measure_gpu.in_range(0.5, "0.5:"))
         self.assertFalse(measure_gpu.in_range(0.5, "0.25:0.5"))
@@ -279,6 +295,19 @@ if value("--shadows") == "on":
     ms += 15.0
 open(value("--out"), "w").write("fake exr")
 print(f"frame_ms_median={ms} frame_ms_min={ms} frame_ms_max={ms} compile_s=0.1 device=Fake GL 4.5 (test)")
+"""
+
+
+# A renderer for the build comparison: logs its NAME to LOG, renders in MILLISECONDS a frame.
+FAKE_BUILD_RENDERER = r"""#!/usr/bin/env python3
+import os, sys
+args = sys.argv[1:]
+value = lambda flag: args[args.index(flag) + 1] if flag in args else None
+if os.environ.get("MESA_SHADER_CACHE_DISABLE") != "true":
+    sys.exit(4)
+open("LOG", "a").write("NAME\n")
+open(value("--out"), "w").write("fake exr")
+print("frame_ms_median=MILLISECONDS frame_ms_min=MILLISECONDS frame_ms_max=MILLISECONDS compile_s=0.1 device=Fake GL 4.5 (test)")
 """
 
 
@@ -411,6 +440,40 @@ class Effects(unittest.TestCase):
             self.assertIn("## Effects: time per frame with and without (issue 7)", text)
             self.assertIn("| fog.gltf | medium | sh-legendre 6, 160x90 | 40.0 | 10.0 | 4.00x |", text)
             self.assertEqual(read_csv(os.path.join(out, "accuracy-vs-time", "effects.csv"))[0]["ratio"], "4.0")
+
+    def test_the_effect_free_scene_is_timed_through_both_builds_alternately(self):
+        with tempfile.TemporaryDirectory() as work:
+            log = os.path.join(work, "calls.txt")
+            # Each fake build appends its name to the log; the one without the effects is 2 ms slower.
+            for name, ms in (("shclip-render", 10.0), ("shclip-render-polygon-lights", 12.0)):
+                write_executable(os.path.join(work, name), FAKE_BUILD_RENDERER.replace("NAME", name)
+                                 .replace("LOG", log).replace("MILLISECONDS", str(ms)))
+            scene = os.path.join(work, "plain.gltf")
+            with open(scene, "w", encoding="utf-8") as f:
+                json.dump(FAKE_SCENE, f)
+            builds = measure_effects.measure_builds(os.path.join(work, "shclip-render"),
+                                                    os.path.join(work, "shclip-render-polygon-lights"), scene, work,
+                                                    repeats=2)
+            self.assertTrue(builds["measured"], builds["reason"])
+            with open(log, encoding="utf-8") as f:
+                self.assertEqual(f.read().split(), ["shclip-render", "shclip-render-polygon-lights"] * 2)
+            self.assertEqual((builds["with"]["frame_ms_median"], builds["without"]["frame_ms_median"]), (10.0, 12.0))
+            self.assertAlmostEqual(builds["ratio"], 10.0 / 12.0)
+            effects_json = os.path.join(work, "effects.json")
+            with open(effects_json, "w", encoding="utf-8") as f:
+                json.dump({"measured": True, "rows": [], "builds": builds}, f)
+            out = os.path.join(work, "out")
+            report.main(["--effects-json", effects_json, "--out-dir", out])
+            with open(os.path.join(out, "accuracy-vs-time.md"), encoding="utf-8") as f:
+                text = f.read()
+            self.assertIn("| plain.gltf | 10.0 | 12.0 | 0.83x | with: 10.0, 10.0; without: 12.0, 12.0 |", text)
+            rows = read_csv(os.path.join(out, "accuracy-vs-time", "effect_free_build.csv"))
+            self.assertEqual([r["build"] for r in rows], ["shclip-render"] * 2 + ["shclip-render-polygon-lights"] * 2)
+            # A missing build is a reason, not a crash.
+            missing = measure_effects.measure_builds(os.path.join(work, "shclip-render"),
+                                                     os.path.join(work, "nothing-here"), scene, work)
+            self.assertFalse(missing["measured"])
+            self.assertIn("no renderer at", missing["reason"])
 
     def test_no_effect_results_say_not_measured(self):
         with tempfile.TemporaryDirectory() as work:
