@@ -13,12 +13,20 @@ echo "== Release build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$jobs"
 
+# The CPU drivers (llvmpipe, lavapipe) without LLVM's optimisation passes: the tests' shaders then
+# compile in seconds instead of minutes (gpu_parity_quick: lavapipe's compute shader 3.8 s instead
+# of 225 s) and the parity set's results stay the same (README, "GPU parity"). Timings from such a
+# run are not representative: the benchmark report says so when it sees this.
+export GALLIVM_PERF=nopt
+
 echo "== Tests (Release): every label"
 ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 1500
 
 echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+# -O1 -g1: what the sanitizers' documentation suggests (usable speed, file:line in every report),
+# and quicker to compile than RelWithDebInfo's -O2 -g.
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHCLIP_SANITIZE=ON \
-  -DSHCLIP_BUILD_BENCHMARKS=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSHCLIP_BUILD_BENCHMARKS=OFF
 sanitizer_targets=$(scripts/test-targets.py build "unit|cli" build-sanitize)
 cmake --build build-sanitize --parallel "$jobs" --target $sanitizer_targets
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
