@@ -2,10 +2,11 @@
 # queries in a fragment shader on both APIs, against the C++ reference in double on random
 # float-exact polygons, and OpenGL against Vulkan. On lavapipe the full set's Vulkan compute test
 # skips (lavapipe compiles compute shaders slowly: glsl/README.md) and the fragment tests cover
-# Vulkan; the quick set runs both of Vulkan's stages.
-#   gpu_parity_quick   1,024 queries, orders 1..8, one shader tier per backend: OpenGL's compute
-#                      shader, Vulkan's compute and fragment shaders, in every test run (minutes
-#                      on 2 cores with cold caches); a backend that cannot start FAILS it.
+# Vulkan; the quick set runs both stages.
+#   gpu_parity_quick   1,024 queries, orders 1..8, one shader tier per backend, the compute and
+#                      fragment shaders of both APIs: in every test run (about a minute on 2 cores
+#                      with cold caches and GALLIVM_PERF=nopt, as scripts/run-tests.sh runs it;
+#                      about 8 without); a backend that cannot start FAILS it.
 #   gpu_parity, ...    the full set (10,240 queries, orders 1..16, two tiers per backend): with
 #                      -DSHCLIP_BUILD_GPU_BACKENDS=ON only, since the CPU drivers' cold compiles take
 #                      most of an hour; a test skips when a backend cannot start and

@@ -375,15 +375,18 @@ void check_zhf(std::string kind) {
 TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnOpenGl) { check_zhf("gl"); }
 TEST(GpuParity, ZhfRouteNoWorseThanCppFloatOnVulkan) { check_zhf("vulkan"); }
 
-// The quick set through OpenGL's compute shader and Vulkan's compute and fragment shaders, against
+// The quick set through each backend (the OpenGL and Vulkan compute and fragment shaders), against
 // the double reference at 1e-5 and against each other: one shader tier per backend (order 8, 8
-// vertices), most of the time lavapipe's two compiles with cold caches. OpenGL's fragment shader
-// (the same GLSL as Vulkan's; llvmpipe answered it bit for bit as the compute shader on all 10,240
-// queries of the full set, 2026-12-20) runs in the full set only, to keep CI within its time.
+// vertices). With the CPU drivers' optimisation passes on, most of its time (about 8 minutes on 2
+// cores, cold) is lavapipe's compute-shader compile; scripts/run-tests.sh turns them off
+// (GALLIVM_PERF=nopt: about a minute, the same results).
 TEST(QuickParity, OpenGlCompute) { check_legendre("gl", quick_set()); }
+TEST(QuickParity, OpenGlFragment) { check_legendre("gl-fragment", quick_set()); }
 TEST(QuickParity, VulkanCompute) { check_legendre("vulkan", quick_set()); }
 TEST(QuickParity, VulkanFragment) { check_legendre("vulkan-fragment", quick_set()); }
+TEST(QuickParity, OpenGlComputeAndFragmentAgree) { check_agreement("gl", "gl-fragment", quick_set()); }
 TEST(QuickParity, OpenGlAndVulkanAgree) { check_agreement("gl", "vulkan", quick_set()); }
+TEST(QuickParity, OpenGlAndVulkanFragmentShadersAgree) { check_agreement("gl-fragment", "vulkan-fragment", quick_set()); }
 TEST(QuickParity, VulkanComputeAndFragmentAgree) { check_agreement("vulkan", "vulkan-fragment", quick_set()); }
 
 // make_vulkan_backend's choice of stage (no shader is compiled: the backends compile on first use).
