@@ -37,8 +37,8 @@ METHOD = "sh-legendre"
 # measure_builds: larger and longer than the effect rows (the two builds differ by little, if at all).
 BUILD_SCENE = "diffuse_quad.gltf"
 BUILD_SIZE = "320x180"
-BUILD_FRAMES = 10
-BUILD_REPEATS = 3
+BUILD_FRAMES = 20
+BUILD_REPEATS = 5
 
 
 def strip_medium(document):
@@ -90,6 +90,30 @@ def strip_emission(document):
         nodes.append(node)
     stripped["nodes"] = nodes
     return stripped
+
+
+def with_absolute_references(document, scene_directory):
+    """The document with its relative file references (buffer and image URIs, the portals'
+    environment maps) made absolute against scene_directory, so that a copy written elsewhere
+    (the stripped scenes, in the work directory) loads the same files."""
+    def absolute(path):
+        if not isinstance(path, str) or path.startswith("data:") or os.path.isabs(path):
+            return path
+        return os.path.normpath(os.path.join(os.path.abspath(scene_directory), path))
+    result = dict(document)
+    for key in ("buffers", "images"):
+        if key in document:
+            result[key] = [dict(item, uri=absolute(item["uri"])) if "uri" in item else item for item in document[key]]
+    nodes = []
+    for node in document.get("nodes", []):
+        portal = node.get("extensions", {}).get("SHCLIP_portal")
+        if portal is not None and "environment" in portal:
+            portal = dict(portal, environment=absolute(portal["environment"]))
+            node = dict(node, extensions=dict(node["extensions"], SHCLIP_portal=portal))
+        nodes.append(node)
+    if "nodes" in document:
+        result["nodes"] = nodes
+    return result
 
 
 # The effects measured here that a scene carries in its glTF: feature name -> how to remove it.
@@ -145,7 +169,7 @@ def measure(renderer, scene_effects, work_dir, budget_s=None):
                 document = json.load(f)
             stripped, shadows = os.path.join(work_dir, f"without_{effect}_" + os.path.basename(scene)), False
             with open(stripped, "w", encoding="utf-8") as f:
-                json.dump(EFFECTS[effect](document), f)
+                json.dump(with_absolute_references(EFFECTS[effect](document), os.path.dirname(scene)), f)
         say(f"effects: {os.path.basename(scene)} with and without {effect}")
         row["with"] = measure_gpu.run_renderer(renderer, scene, METHOD, ORDER, SIZE, FRAMES,
                                                os.path.join(work_dir, "effect_with.exr"), shadows=shadows)

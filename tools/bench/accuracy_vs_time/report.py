@@ -471,9 +471,15 @@ def duration_line(meta):
     if duration is None:
         return "- Duration: not recorded"
     over = duration > TIME_LIMIT_S
+    budget = (meta.get("settings") or {}).get("total_budget_s")
+    if not over:
+        why = ""
+    elif budget and budget > TIME_LIMIT_S:
+        why = f"; the run was given a total budget of {budget:.0f} s (--total-budget-s)"
+    else:
+        why = "; this machine was shared, see the load average"
     return (f"- Duration: {duration:.0f} s = {duration / 60:.1f} min ("
-            + ("over" if over else "within") + " the issue's limit of 20 min for the 2-core CI machine"
-            + ("; this machine was shared, see the load average" if over else "") + ")")
+            + ("over" if over else "within") + " the issue's limit of 20 min for the 2-core CI machine" + why + ")")
 
 
 def load_line(meta):

@@ -251,6 +251,12 @@ class FakeRenderer(unittest.TestCase):
             self.assertNotIn("GALLIVM_PERF", texts[0])
             self.assertIn("**GALLIVM_PERF=nopt**", texts[1])
 
+    def test_the_duration_line_names_the_reason_for_a_long_run(self):
+        self.assertIn("within", report.duration_line({"duration_s": 600}))
+        self.assertIn("shared", report.duration_line({"duration_s": 1500, "settings": {"total_budget_s": 1140}}))
+        self.assertIn("a total budget of 2400 s",
+                      report.duration_line({"duration_s": 2373, "settings": {"total_budget_s": 2400}}))
+
     def test_range_parsing(self):
         self.assertTrue(measure_gpu.in_range(0.5, "0.5:"))
         self.assertFalse(measure_gpu.in_range(0.5, "0.25:0.5"))
@@ -377,6 +383,17 @@ class Effects(unittest.TestCase):
         self.assertEqual(stripped["nodes"], [{"name": "floor", "mesh": 0}, {"name": "skylight"},
                                              {"name": "both", "extensions": {"OTHER": {"x": 1}}}])
         self.assertIn("SHCLIP_portal", document["nodes"][1]["extensions"])  # the input is left as it was
+
+    def test_a_stripped_copy_elsewhere_keeps_the_scenes_files(self):
+        document = {"buffers": [{"uri": "data:application/octet-stream;base64,AAAA"}, {"uri": "mesh.bin"}],
+                    "nodes": [{"extensions": {"SHCLIP_portal": {"environment": "../environments/sky.exr"}}},
+                              {"extensions": {"SHCLIP_portal": {"environment": "/abs/sky.exr"}}}, {"mesh": 0}]}
+        moved = measure_effects.with_absolute_references(document, "/scenes/room")
+        self.assertEqual([b["uri"] for b in moved["buffers"]],
+                         ["data:application/octet-stream;base64,AAAA", "/scenes/room/mesh.bin"])
+        self.assertEqual([n.get("extensions", {}).get("SHCLIP_portal", {}).get("environment") for n in moved["nodes"]],
+                         ["/scenes/environments/sky.exr", "/abs/sky.exr", None])
+        self.assertEqual(document["buffers"][1]["uri"], "mesh.bin")  # the original is left alone
 
     def test_strip_emission_keeps_the_lights_with_uniform_emission(self):
         light = {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "radiance": [1, 1, 1], "emission": {"zonal": [1, 1]}}
