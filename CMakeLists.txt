@@ -16,10 +16,10 @@ option(SHCLIP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHCLIP_BUILD_TOOLS "Build the shclip CLI and the table generators" ON)
 option(SHCLIP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SHCLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The compute backends of the CLI (--backend gl|vulkan) and their parity tests. Off by default: on
-# the software rasterizers (llvmpipe, lavapipe) the first dispatch of the query shader spends
-# minutes in LLVM code generation, so they are not usable in CI yet (see the open GLSL issue). The
-# renderer (host/render: fragment shaders, which compile in seconds) is built either way.
+# The compute backends of the CLI (--backend gl|vulkan) and the full GPU parity set. Off by
+# default: on the software rasterizers (llvmpipe, lavapipe) the full set's shader tiers spend many
+# minutes in LLVM (glsl/README.md), so CI runs the quick parity set (tests/parity), which is
+# always built. The renderer (host/render) is built either way.
 option(SHCLIP_BUILD_GPU_BACKENDS "Give the CLI its OpenGL/Vulkan compute backends; build the parity tests" OFF)
 
 if(SHCLIP_SANITIZE)

@@ -23,10 +23,10 @@ echo "== Tests (Release): every label"
 ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 1500
 
 echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-# -O1 -g1: what the sanitizers' documentation suggests (usable speed, file:line in every report),
-# and quicker to compile than RelWithDebInfo's -O2 -g.
+# RelWithDebInfo (-O2 -g). Tried -O1 -g1 (2026-12-21): the sanitizer build took 927 s instead of
+# ~570 s on the 2-core VM, so it stays at -O2 -g.
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHCLIP_SANITIZE=ON \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSHCLIP_BUILD_BENCHMARKS=OFF
+  -DSHCLIP_BUILD_BENCHMARKS=OFF
 sanitizer_targets=$(scripts/test-targets.py build "unit|cli" build-sanitize)
 cmake --build build-sanitize --parallel "$jobs" --target $sanitizer_targets
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -155,8 +155,10 @@ std::unique_ptr<shclip::gpu::ComputeBackend> start_backend(const std::string& ki
 
 // Lavapipe (Mesa 22.3, LLVM 15) compiles the compute shader slowly (LLVM's coroutine frame
 // building, glsl/README.md): 1,312 CPU s at order 4 with 32 vertices, 225 s for the order-8,
-// 8-vertex tier; the full set's order-16 tier was not measured (expect most of an hour). The
-// fragment tests cover Vulkan there, and the quick set runs the compute shader too. Set
+// 8-vertex tier (4.4 s with GALLIVM_PERF=nopt); the full set's order-16 tier had not compiled after
+// 16 minutes even with GALLIVM_PERF=nopt, 99.9% of the time in llvm::coro::buildCoroutineFrame
+// (perf, 2026-12-21: the coroutine passes run without the optimisation passes too). The fragment
+// tests cover Vulkan there, and the quick set runs the compute shader too. Set
 // SHCLIP_PARITY_VULKAN_COMPUTE_ON_CPU_DRIVER=1 to run the full set's compute shader on lavapipe.
 bool skips_vulkan_compute_here(const shclip::gpu::ComputeBackend& backend) {
   return shclip::gpu::is_cpu_driver(backend.device_description()) &&
@@ -234,8 +236,8 @@ void check_legendre(const std::string& kind, ParitySet& set = full_set()) {
   START_OR_SKIP(backend, kind, IntegrationMethod::legendre);
   if (kind == "vulkan" && !set.vulkan_compute_on_cpu_drivers && skips_vulkan_compute_here(*backend))
     GTEST_SKIP() << "the compute shader on " << backend->device_description()
-                 << " compiles slowly (225 s at order 8, the order-16 tier not measured; glsl/README.md); the "
-                    "vulkan-fragment tests cover Vulkan here";
+                 << " compiles slowly (225 s at order 8; the order-16 tier over 16 minutes, GALLIVM_PERF=nopt or "
+                    "not; glsl/README.md); the vulkan-fragment tests cover Vulkan here";
   const std::vector<Case>& cases = set.cases;
   const int max_order = set.max_order;
   const auto start = std::chrono::steady_clock::now();
