@@ -46,6 +46,14 @@ if(SHCLIP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The tests' own sources at -O1 (cmake/TestSourceOptimization.cmake: they are most of the compile
+# time, and their work is in the libraries, which keep the build type's flags).
+option(SHCLIP_TEST_SOURCES_AT_O1 "Compile the test programs' NAME_test.cpp at -O1 in optimised builds" ON)
+if(SHCLIP_BUILD_TESTS AND SHCLIP_TEST_SOURCES_AT_O1 AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  include(cmake/TestSourceOptimization.cmake)
+  shclip_compile_test_sources_at_o1(${PROJECT_SOURCE_DIR})
+endif()
+
 # Installation: headers, the static library and a CMake package for find_package(shclip).
 include(CMakePackageConfigHelpers)
 install(TARGETS shclip EXPORT shclipTargets

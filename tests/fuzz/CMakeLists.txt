@@ -65,6 +65,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       list(APPEND options -len_control=0)
     endif()
     add_test(NAME fuzz_${kind}_short COMMAND shclip-fuzz-${kind} ${options} ${corpus} ${seeds})
-    set_tests_properties(fuzz_${kind}_short PROPERTIES LABELS fuzz TIMEOUT 300)
+    # COST: a fresh tree's ctest starts them first (scripts/run-tests.sh runs them beside the unit tests).
+    set_tests_properties(fuzz_${kind}_short PROPERTIES LABELS fuzz TIMEOUT 300 COST 60)
   endforeach()
 endif()
