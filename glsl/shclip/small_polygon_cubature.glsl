@@ -21,6 +21,14 @@
 
 #define SHCLIP_SMALL_POLYGON_ORDER_OFFSET 4
 #define SHCLIP_SMALL_POLYGON_THRESHOLD 4.0
+// A piece's 6 x 6 nodes are integrated four at a time (spherical_harmonics.glsl's sum for four
+// directions): 9 groups.
+#define SHCLIP_SMALL_POLYGON_NODES_PER_GROUP 4
+#if (SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS) % SHCLIP_SMALL_POLYGON_NODES_PER_GROUP != 0
+#error "the small-polygon rule's node count must be a multiple of SHCLIP_SMALL_POLYGON_NODES_PER_GROUP"
+#endif
+#define SHCLIP_SMALL_POLYGON_NODE_GROUPS \
+  (SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS / SHCLIP_SMALL_POLYGON_NODES_PER_GROUP)
 
 // The polygon's angular radius about its first vertex (max chord |v_i - v_0| of unit vectors).
 #ifndef SHCLIP_POLYGON_RADIUS_ABOUT_FIRST_VERTEX
@@ -90,18 +98,19 @@ bool shclip_thin_polygon_rule_applies(ShclipPolygon polygon, int order) {
 // invocations), and the whole group then computes wrong results without any error. Where it is
 // defined, a polygon whose rule would take more iterations uses the boundary formulas instead (in
 // float they lose ~eps / r on a polygon of angular size r). host/gpu_compute sets it for CPU drivers.
-// Loop iterations of one piece: 36 nodes, each summing the SH basis in place
-// (spherical_harmonics.glsl: N iterations of its m loop; for each m, bands m + 2 .. N - 1 four per
-// iteration, sum over k = 1 .. N - 2 of ceil(k / 4) = (q + 1)(2 q + r) with N - 2 = 4 q + r), one
-// more for the node loop, plus the walk to the next piece.
+// Loop iterations of one piece: 36 nodes, four per iteration of the node loop, each group summing
+// the SH basis in place (spherical_harmonics.glsl, four directions at once: N iterations of its m
+// loop; for each m, bands m + 2 .. N - 1 four per iteration, sum over k = 1 .. N - 2 of
+// ceil(k / 4) = (q + 1)(2 q + r) with N - 2 = 4 q + r), one more for the node loop, plus the walk
+// to the next piece. (The zonal integrals take fewer: N - 1 per group.)
 #ifndef SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 #define SHCLIP_SMALL_POLYGON_LOOP_ITERATIONS
 float shclip_small_polygon_piece_loop_iterations(int order) {
   int bands = max(order - 2, 0);
   int q = bands / SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION;
   int r = bands % SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION;
-  float node = float(order + (q + 1) * (SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION * q / 2 + r) + 1);
-  return float(SHCLIP_SMALL_POLYGON_GAUSS_POINTS * SHCLIP_SMALL_POLYGON_GAUSS_POINTS) * node + 64.0;
+  float group = float(order + (q + 1) * (SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION * q / 2 + r) + 1);
+  return float(SHCLIP_SMALL_POLYGON_NODE_GROUPS) * group + 64.0;
 }
 #endif
 
@@ -489,7 +498,7 @@ ShclipCubatureNode shclip_small_polygon_cursor_node(ShclipSmallPolygonCursor cur
 }
 #endif
 
-// All order^2 SH basis integrals by the rule (0 beyond order^2).
+// All order^2 SH basis integrals by the rule (0 beyond order^2), the nodes four at a time.
 #ifndef SHCLIP_PROJECT_SMALL_POLYGON
 #define SHCLIP_PROJECT_SMALL_POLYGON
 void shclip_project_small_polygon(ShclipPolygon polygon, int order,
@@ -499,16 +508,23 @@ void shclip_project_small_polygon(ShclipPolygon polygon, int order,
   ShclipSmallPolygonCursor cursor =
       shclip_next_small_polygon_piece(polygon, shclip_begin_small_polygon_pieces(polygon, order));
   while (cursor.has_piece) {
-    for (int node_index = 0; node_index < node_count; ++node_index) {
-      ShclipCubatureNode node = shclip_small_polygon_cursor_node(cursor, node_index);
-      shclip_add_weighted_spherical_harmonics(order, node.direction, node.weight, basis_integrals);
+    for (int node_index = 0; node_index < node_count; node_index += SHCLIP_SMALL_POLYGON_NODES_PER_GROUP) {
+      ShclipCubatureNode node0 = shclip_small_polygon_cursor_node(cursor, node_index);
+      ShclipCubatureNode node1 = shclip_small_polygon_cursor_node(cursor, node_index + 1);
+      ShclipCubatureNode node2 = shclip_small_polygon_cursor_node(cursor, node_index + 2);
+      ShclipCubatureNode node3 = shclip_small_polygon_cursor_node(cursor, node_index + 3);
+      shclip_add_weighted_spherical_harmonics_of_four(order, node0.direction, node1.direction, node2.direction,
+                                                      node3.direction,
+                                                      vec4(node0.weight, node1.weight, node2.weight, node3.weight),
+                                                      basis_integrals);
     }
     cursor = shclip_next_small_polygon_piece(polygon, cursor);
   }
 }
 #endif
 
-// S_l(axis) = integral of P_l(axis . u) for l < order by the rule (0 beyond).
+// S_l(axis) = integral of P_l(axis . u) for l < order by the rule (0 beyond), the nodes four at a
+// time (each sum receives its nodes' terms in the nodes' order: shclip_add_weighted).
 #ifndef SHCLIP_SMALL_POLYGON_ZONAL_INTEGRALS
 #define SHCLIP_SMALL_POLYGON_ZONAL_INTEGRALS
 void shclip_small_polygon_zonal_integrals(ShclipPolygon polygon, vec3 axis, int order,
@@ -518,19 +534,24 @@ void shclip_small_polygon_zonal_integrals(ShclipPolygon polygon, vec3 axis, int 
   ShclipSmallPolygonCursor cursor =
       shclip_next_small_polygon_piece(polygon, shclip_begin_small_polygon_pieces(polygon, order));
   while (cursor.has_piece) {
-    for (int node_index = 0; node_index < node_count; ++node_index) {
-      ShclipCubatureNode node = shclip_small_polygon_cursor_node(cursor, node_index);
-      float t = shclip_dot(axis, node.direction);
-      float previous = 1.0, current = t;  // P_0, P_1
-      zonal_integrals[0] += node.weight;
+    for (int node_index = 0; node_index < node_count; node_index += SHCLIP_SMALL_POLYGON_NODES_PER_GROUP) {
+      ShclipCubatureNode node0 = shclip_small_polygon_cursor_node(cursor, node_index);
+      ShclipCubatureNode node1 = shclip_small_polygon_cursor_node(cursor, node_index + 1);
+      ShclipCubatureNode node2 = shclip_small_polygon_cursor_node(cursor, node_index + 2);
+      ShclipCubatureNode node3 = shclip_small_polygon_cursor_node(cursor, node_index + 3);
+      vec4 weight = vec4(node0.weight, node1.weight, node2.weight, node3.weight);
+      vec4 t = vec4(shclip_dot(axis, node0.direction), shclip_dot(axis, node1.direction),
+                    shclip_dot(axis, node2.direction), shclip_dot(axis, node3.direction));
+      vec4 previous = vec4(1.0), current = t;  // P_0, P_1
+      zonal_integrals[0] = shclip_add_weighted(zonal_integrals[0], weight, vec4(1.0));
 #if SHCLIP_MAX_ORDER > 1
-      if (order > 1) zonal_integrals[1] += node.weight * t;
+      if (order > 1) zonal_integrals[1] = shclip_add_weighted(zonal_integrals[1], weight, t);
 #endif
       for (int l = 2; l < order; ++l) {
-        float next = (float(2 * l - 1) * t * current - float(l - 1) * previous) / float(l);
+        vec4 next = (float(2 * l - 1) * t * current - float(l - 1) * previous) / float(l);
         previous = current;
         current = next;
-        zonal_integrals[l] += node.weight * current;
+        zonal_integrals[l] = shclip_add_weighted(zonal_integrals[l], weight, current);
       }
     }
     cursor = shclip_next_small_polygon_piece(polygon, cursor);

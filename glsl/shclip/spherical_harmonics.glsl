@@ -16,6 +16,23 @@ int shclip_spherical_harmonic_index(int band, int m) {
 }
 #endif
 
+// sum + weight * value; for four nodes (vec4) the four products are added one after the other, in
+// the order x, y, z, w, so that every sum receives the nodes' terms in the order, and with the
+// rounding, of four one-node calls.
+#ifndef SHCLIP_ADD_WEIGHTED
+#define SHCLIP_ADD_WEIGHTED
+float shclip_add_weighted(float sum, float weight, float value) {
+  return sum + weight * value;
+}
+float shclip_add_weighted(float sum, vec4 weight, vec4 value) {
+  sum += weight.x * value.x;
+  sum += weight.y * value.y;
+  sum += weight.z * value.z;
+  sum += weight.w * value.w;
+  return sum;
+}
+#endif
+
 // Adds weight * y_i(direction) to sums[i] for the order^2 basis functions (any non-zero length
 // direction; it is normalised) and leaves the rest; an order outside 1..SHCLIP_MAX_ORDER adds
 // nothing. Normalised associated-Legendre functions divided by sin^m(theta),
@@ -30,55 +47,78 @@ int shclip_spherical_harmonic_index(int band, int m) {
 // SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION bands per iteration (the same steps, in the
 // same order, as one per iteration): both count on CPU drivers, whose loops stop after 65535
 // iterations per invocation (small_polygon_cubature.glsl: SHCLIP_SMALL_POLYGON_LOOP_BUDGET).
+//
+// The sum is written once, as SHCLIP_SUM_WEIGHTED_SPHERICAL_HARMONICS(Real), for one direction
+// (Real = float) and for four at once (Real = vec4: the small-polygon rule's nodes four per call,
+// so its loops iterate a quarter as often; each lane computes what the one-direction sum computes).
+// In scope: int order; Real x, y, z (the unit directions' components) and weight; the sums.
 #ifndef SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
 #define SHCLIP_ADD_WEIGHTED_SPHERICAL_HARMONICS
 #define SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION 4
 // Band `band` of the (fixed) m: Q(band, m) from Q(band - 1, m) and Q(band - 2, m) (band >= m + 2),
 // added with its azimuthal factors to the sums; nothing at or past the order.
-#define SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(band)                                                       \
+#define SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(Real, band)                                                 \
   if ((band) < order) {                                                                                \
     vec2 ab = shclip_spherical_harmonic_recurrence[SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(band) + m]; \
-    float next = ab.x * (z * current - ab.y * previous);                                               \
+    Real next = ab.x * (z * current - ab.y * previous);                                                \
     previous = current;                                                                                \
     current = next;                                                                                    \
-    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(band)                                                         \
+    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(Real, band)                                                   \
   }
 // Q(band, m) (`current`) times the azimuthal factors, added to the sums.
-#define SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(band)                                                     \
+#define SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(Real, band)                                               \
   if (m == 0) {                                                                                        \
-    sums[shclip_spherical_harmonic_index(band, 0)] += weight * current;                                \
+    int index = shclip_spherical_harmonic_index(band, 0);                                              \
+    sums[index] = shclip_add_weighted(sums[index], weight, current);                                   \
   } else {                                                                                             \
-    float cosine_value = SHCLIP_SQRT2 * current * cos_part, sine_value = SHCLIP_SQRT2 * current * sin_part; \
-    sums[shclip_spherical_harmonic_index(band, m)] += weight * cosine_value;                           \
-    sums[shclip_spherical_harmonic_index(band, -m)] += weight * sine_value;                            \
+    Real cosine_value = SHCLIP_SQRT2 * current * cos_part, sine_value = SHCLIP_SQRT2 * current * sin_part; \
+    int cosine_index = shclip_spherical_harmonic_index(band, m), sine_index = shclip_spherical_harmonic_index(band, -m); \
+    sums[cosine_index] = shclip_add_weighted(sums[cosine_index], weight, cosine_value);               \
+    sums[sine_index] = shclip_add_weighted(sums[sine_index], weight, sine_value);                     \
   }
+#define SHCLIP_SUM_WEIGHTED_SPHERICAL_HARMONICS(Real)                                                  \
+  Real cos_part = Real(1.0), sin_part = Real(0.0); /* (x + i y)^m */                                   \
+  for (int m = 0; m < order; ++m) {                                                                    \
+    float diagonal = shclip_spherical_harmonic_diagonal[m];                                            \
+    if (m > 0) {                                                                                       \
+      Real next_cos = cos_part * x - sin_part * y;                                                     \
+      sin_part = cos_part * y + sin_part * x;                                                          \
+      cos_part = next_cos;                                                                             \
+    }                                                                                                  \
+    Real previous = Real(0.0), current = Real(diagonal); /* Q(l-1,m), Q(l,m) starting at l = m */      \
+    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(Real, m)                                                      \
+    if (m + 1 < order) {                                                                               \
+      previous = current;                                                                              \
+      current = shclip_spherical_harmonic_first_off_diagonal[m] * z * previous;                        \
+      SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(Real, m + 1)                                                \
+    }                                                                                                  \
+    for (int l = m + 2; l < order; l += SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION) {          \
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(Real, l)                                                      \
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(Real, l + 1)                                                  \
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(Real, l + 2)                                                  \
+      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(Real, l + 3)                                                  \
+    }                                                                                                  \
+  }
+
 void shclip_add_weighted_spherical_harmonics(int order, vec3 direction, float weight,
                                              inout float sums[SHCLIP_MAX_COEFFICIENT_COUNT]) {
   if (!(order >= 1 && order <= SHCLIP_MAX_ORDER)) return;
   vec3 u = shclip_normalize(direction);
-  float z = u.z;
-  float cos_part = 1.0, sin_part = 0.0;  // (x + i y)^m
-  for (int m = 0; m < order; ++m) {
-    float diagonal = shclip_spherical_harmonic_diagonal[m];
-    if (m > 0) {
-      float next_cos = cos_part * u.x - sin_part * u.y;
-      sin_part = cos_part * u.y + sin_part * u.x;
-      cos_part = next_cos;
-    }
-    float previous = 0.0, current = diagonal;  // Q(l-1,m), Q(l,m) starting at l = m
-    SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(m)
-    if (m + 1 < order) {
-      previous = current;
-      current = shclip_spherical_harmonic_first_off_diagonal[m] * z * previous;
-      SHCLIP_ADD_SPHERICAL_HARMONIC_VALUES(m + 1)
-    }
-    for (int l = m + 2; l < order; l += SHCLIP_SPHERICAL_HARMONIC_STEPS_PER_LOOP_ITERATION) {
-      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l)
-      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 1)
-      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 2)
-      SHCLIP_ADD_SPHERICAL_HARMONIC_BAND(l + 3)
-    }
-  }
+  float x = u.x, y = u.y, z = u.z;
+  SHCLIP_SUM_WEIGHTED_SPHERICAL_HARMONICS(float)
+}
+
+// The same for four directions at once: sums[i] += weight.x y_i(direction0) + ... + weight.w
+// y_i(direction3), added in that order (the four one-direction calls' results, bit for bit where
+// the compiler fuses no multiply-add differently).
+void shclip_add_weighted_spherical_harmonics_of_four(int order, vec3 direction0, vec3 direction1, vec3 direction2,
+                                                     vec3 direction3, vec4 weight,
+                                                     inout float sums[SHCLIP_MAX_COEFFICIENT_COUNT]) {
+  if (!(order >= 1 && order <= SHCLIP_MAX_ORDER)) return;
+  vec3 u0 = shclip_normalize(direction0), u1 = shclip_normalize(direction1);
+  vec3 u2 = shclip_normalize(direction2), u3 = shclip_normalize(direction3);
+  vec4 x = vec4(u0.x, u1.x, u2.x, u3.x), y = vec4(u0.y, u1.y, u2.y, u3.y), z = vec4(u0.z, u1.z, u2.z, u3.z);
+  SHCLIP_SUM_WEIGHTED_SPHERICAL_HARMONICS(vec4)
 }
 #endif
 

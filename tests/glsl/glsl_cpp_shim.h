@@ -36,13 +36,21 @@ struct vec3 {
 };
 inline vec3 operator*(float s, const vec3& v) { return v * s; }
 
-// vec4 as a plain carrier of four floats (texels); no arithmetic is needed.
+// vec4: texels, and four small-polygon nodes at once (spherical_harmonics.glsl); component-wise
+// arithmetic as in GLSL.
 struct vec4 {
   float x = 0, y = 0, z = 0, w = 0;
   vec4() = default;
   explicit vec4(float s) : x(s), y(s), z(s), w(s) {}
   vec4(float x_, float y_, float z_, float w_) : x(x_), y(y_), z(z_), w(w_) {}
+  vec4 operator+(const vec4& o) const { return {x + o.x, y + o.y, z + o.z, w + o.w}; }
+  vec4 operator-(const vec4& o) const { return {x - o.x, y - o.y, z - o.z, w - o.w}; }
+  vec4 operator*(const vec4& o) const { return {x * o.x, y * o.y, z * o.z, w * o.w}; }
+  vec4 operator-() const { return {-x, -y, -z, -w}; }
+  vec4 operator*(float s) const { return {x * s, y * s, z * s, w * s}; }
+  vec4 operator/(float s) const { return {x / s, y / s, z / s, w / s}; }
 };
+inline vec4 operator*(float s, const vec4& v) { return v * s; }
 
 inline float dot(const vec3& a, const vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline vec3 cross(const vec3& a, const vec3& b) {

@@ -23,15 +23,12 @@ set_tests_properties(baseline_stability_test PROPERTIES LABELS stability TIMEOUT
 # The GPU columns (GLSL on OpenGL and Vulkan, Legendre, orders 1..16), opt-in with
 # -DSHCLIP_BUILD_GPU_BACKENDS=ON like the parity tests: on CPU drivers the shader compiles take
 # most of its time (lavapipe more than 15 minutes on 2 busy cores for the order-16, 32-vertex tier),
-# too long for CI. Label gpu, stability; the cases where a CPU driver misses the float target:
-# stability_gpu_known_gap (label known-gap), run after it (Mesa's shader cache then has the GL one).
+# too long for CI. Label gpu, stability. (Its known gaps, three long slivers on the CPU drivers, closed
+# when the small-polygon rule began summing its nodes four at a time: glsl/README.md.)
 if(TARGET shclip_gpu_compute AND SHCLIP_BUILD_GPU_BACKENDS)
   add_executable(stability_gpu_test stability_gpu_test.cpp)
   target_link_libraries(stability_gpu_test PRIVATE shclip_stability_glsl GTest::gtest_main)
   target_compile_options(stability_gpu_test PRIVATE -Wall -Wextra -Wpedantic)
   add_test(NAME stability_gpu COMMAND stability_gpu_test --gtest_filter=StabilityGpu.*)
   set_tests_properties(stability_gpu PROPERTIES LABELS "gpu;stability" TIMEOUT 3600 ENVIRONMENT "LP_NUM_THREADS=2")
-  add_test(NAME stability_gpu_known_gap COMMAND stability_gpu_test --gtest_filter=KnownGap.*)
-  set_tests_properties(stability_gpu_known_gap PROPERTIES LABELS known-gap DEPENDS stability_gpu TIMEOUT 3600
-                       ENVIRONMENT "LP_NUM_THREADS=2")
 endif()

@@ -94,21 +94,27 @@ std::string gpu_section(const StabilitySuite& suite) {
         << (integrator.not_run_reason.empty() ? integrator.device : integrator.not_run_reason) << "\n";
     any_cpu_driver = any_cpu_driver || is_cpu_driver_column(integrator);
   }
-  if (any_cpu_driver)
+  if (any_cpu_driver) {
     out << "\nOn Mesa's CPU drivers (llvmpipe, lavapipe) every loop of a shader invocation shares one budget of "
            "65535 iterations (glsl/README.md, \"CPU drivers stop loops after 65535 iterations\"), so the "
            "backends compile the shader with SHCLIP_SMALL_POLYGON_LOOP_BUDGET = 32767: a polygon whose "
            "small-polygon or thin-polygon rule would take more loop iterations than that takes the boundary "
-           "formulas instead, with their float error (~eps / r for a polygon of angular size r). That is what "
-           "these columns measure; a GPU driver has no such limit and takes the rule everywhere (the GLSL-as-C++ "
-           "column shows what the rule gives). Where they miss the float target it is that fallback: their "
-           "figures there are those of the C++ float `legendre, boundary formulas only` column, and the test "
-           "`stability_gpu_known_gap` (label known-gap) asserts them. A CPU driver compiles the order-16, "
-           "32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache): `--gpu-backends` "
-           "picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan column answers the "
-           "same queries in a fragment shader (glsl/examples/integrate_queries.frag; its device line says so), "
-           "since lavapipe compiles the compute shader for over 20 minutes per 32-vertex tier (glsl/README.md, \"Vulkan "
-           "(lavapipe): where the time goes\"); on llvmpipe the OpenGL compute and fragment shaders agree bit for bit (tests/parity).\n";
+           "formulas instead, with their float error (~eps / r for a polygon of angular size r). A GPU driver has "
+           "no such limit and takes the rule everywhere (the GLSL-as-C++ column shows what the rule gives). Since "
+           "the rule sums its nodes four at a time (small_polygon_cubature.glsl), every case of this suite fits "
+           "the budget at orders 1..16, and these columns equal the GLSL-as-C++ column there. A CPU driver "
+           "compiles the order-16, 32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache): "
+           "`--gpu-backends` picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan column "
+           "answers the same queries in a fragment shader (glsl/examples/integrate_queries.frag; its device line "
+           "says so), since lavapipe compiles the compute shader for over 20 minutes per 32-vertex tier "
+           "(glsl/README.md, \"Vulkan (lavapipe): where the time goes\"); on llvmpipe the OpenGL compute and "
+           "fragment shaders agree bit for bit (tests/parity).\n";
+    const char* gallivm_perf = std::getenv("GALLIVM_PERF");
+    if (gallivm_perf != nullptr && std::string(gallivm_perf).find("nopt") != std::string::npos)
+      out << "\nThis run set **GALLIVM_PERF=nopt** (Mesa's switch that turns LLVM's optimisation passes off in "
+             "llvmpipe and lavapipe) for quick shader compiles; the GPU parity set's figures do not change under "
+             "it (README, \"GPU parity\"), and the times above are not representative.\n";
+  }
   out << "\n";
   return out.str();
 }
