@@ -1,5 +1,5 @@
 // The stability suite's GPU columns (tools/stability_table/gpu_integrators.h): the GLSL library's
-// query shader, Legendre integrator, on this machine's OpenGL and Vulkan drivers (llvmpipe and
+// query shader, Legendre and ZHF integrators, on this machine's OpenGL and Vulkan drivers (llvmpipe and
 // lavapipe in CI), every case at orders 1..16, against the ground truth (label gpu, stability).
 // A CPU driver runs with the loop budget its backend sets (SHCLIP_SMALL_POLYGON_LOOP_BUDGET): a
 // polygon whose small-polygon rule would exceed it takes the boundary formulas instead, with
@@ -41,6 +41,7 @@ bool skip_if_not_run(const StabilityIntegrator& integrator) {
   return true;
 }
 
+// Every column: no NaN, Inf or rejection; the Legendre columns: the float target on every case.
 TEST(StabilityGpu, FloatTargetIsMetOnEveryCaseAndNoNanOrRejection) {
   const StabilitySuite s = gpu_suite();
   const StabilityTarget target = stability_targets({kGlslOnOpenGlLegendreName}).back();
@@ -56,6 +57,7 @@ TEST(StabilityGpu, FloatTargetIsMetOnEveryCaseAndNoNanOrRejection) {
         continue;
       }
       EXPECT_FALSE(any_failure_up_to(series, kGpuMaxOrder)) << s.integrators[i].name << " on " << c.name;
+      if (!is_gpu_legendre_column_name(s.integrators[i].name)) continue;  // ZHF: no NaN, no rejection
       EXPECT_LE(max_error_up_to(series, target.max_order), target.bound(c))
           << target.description << ": " << s.integrators[i].name << " on " << c.name;
     }

@@ -51,12 +51,12 @@ std::vector<std::array<double, 3>> as_arrays(const std::vector<Vector3<double>>&
   return out;
 }
 
-StabilityIntegrator run_backend(const std::string& name, const std::vector<const StabilityCase*>& cases,
-                                const GpuStabilityOptions& options,
+StabilityIntegrator run_backend(const std::string& name, IntegrationMethod method,
+                                const std::vector<const StabilityCase*>& cases, const GpuStabilityOptions& options,
                                 std::unique_ptr<gpu::ComputeBackend> (*make)(IntegrationMethod, std::string&),
                                 const std::string& backend_word) {
   std::string error;
-  std::shared_ptr<gpu::ComputeBackend> backend(make(IntegrationMethod::legendre, error).release());
+  std::shared_ptr<gpu::ComputeBackend> backend(make(method, error).release());
   if (!backend) return not_run(name, options.max_order, "no " + backend_word + " driver here: " + error);
   const auto start = std::chrono::steady_clock::now();
   auto batch = std::make_shared<gpu::QueryBatch>(backend_word);
@@ -129,14 +129,32 @@ bool is_cpu_driver_column(const StabilityIntegrator& integrator) {
 #endif
 }
 
+bool is_gpu_column_name(const std::string& name) {
+  return name == kGlslOnOpenGlLegendreName || name == kGlslOnVulkanLegendreName || name == kGlslOnOpenGlZhfName ||
+         name == kGlslOnVulkanZhfName;
+}
+
+bool is_gpu_legendre_column_name(const std::string& name) {
+  return name == kGlslOnOpenGlLegendreName || name == kGlslOnVulkanLegendreName;
+}
+
 std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<StabilityCase>& cases,
                                                            const std::function<bool(const StabilityCase&)>& case_filter,
                                                            const GpuStabilityOptions& options) {
+  struct Column {
+    const char* name;
+    IntegrationMethod method;
+    bool opengl;  // else Vulkan
+  };
+  const Column columns[] = {{kGlslOnOpenGlLegendreName, IntegrationMethod::legendre, true},
+                            {kGlslOnVulkanLegendreName, IntegrationMethod::legendre, false},
+                            {kGlslOnOpenGlZhfName, IntegrationMethod::zonal_harmonic_factorization, true},
+                            {kGlslOnVulkanZhfName, IntegrationMethod::zonal_harmonic_factorization, false}};
   std::vector<StabilityIntegrator> integrators;
   const int max_order = options.max_order;
   if (!options.run) {
-    integrators.push_back(not_run(kGlslOnOpenGlLegendreName, max_order, "the GPU columns were not asked for"));
-    integrators.push_back(not_run(kGlslOnVulkanLegendreName, max_order, "the GPU columns were not asked for"));
+    for (const Column& column : columns)
+      integrators.push_back(not_run(column.name, max_order, "the GPU columns were not asked for"));
     return integrators;
   }
 #ifdef SHCLIP_HAVE_GPU_COMPUTE
@@ -144,18 +162,20 @@ std::vector<StabilityIntegrator> gpu_stability_integrators(const std::vector<Sta
   for (const StabilityCase& c : cases)
     if (!case_filter || case_filter(c)) selected.push_back(&c);
   const std::string not_asked = "not asked for: shclip-stability-table --gpu-backends";
-  integrators.push_back(options.opengl ? run_backend(kGlslOnOpenGlLegendreName, selected, options,
-                                                     gpu::make_gl_compute_backend, "gl")
-                                       : not_run(kGlslOnOpenGlLegendreName, max_order, not_asked));
-  integrators.push_back(options.vulkan ? run_backend(kGlslOnVulkanLegendreName, selected, options,
-                                                     gpu::make_vulkan_backend, "vulkan")
-                                       : not_run(kGlslOnVulkanLegendreName, max_order, not_asked));
+  for (const Column& column : columns) {
+    if (!(column.opengl ? options.opengl : options.vulkan)) {
+      integrators.push_back(not_run(column.name, max_order, not_asked));
+    } else if (column.opengl) {
+      integrators.push_back(run_backend(column.name, column.method, selected, options, gpu::make_gl_compute_backend, "gl"));
+    } else {
+      integrators.push_back(run_backend(column.name, column.method, selected, options, gpu::make_vulkan_backend, "vulkan"));
+    }
+  }
 #else
   (void)cases;
   (void)case_filter;
   const std::string reason = "this build has no GPU backends: host/gpu_compute needs EGL, Vulkan and glslangValidator";
-  integrators.push_back(not_run(kGlslOnOpenGlLegendreName, max_order, reason));
-  integrators.push_back(not_run(kGlslOnVulkanLegendreName, max_order, reason));
+  for (const Column& column : columns) integrators.push_back(not_run(column.name, max_order, reason));
 #endif
   return integrators;
 }

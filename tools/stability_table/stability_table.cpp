@@ -89,7 +89,7 @@ std::string gpu_section(const StabilitySuite& suite) {
   out << "GPU columns:\n\n";
   bool any_cpu_driver = false;
   for (const StabilityIntegrator& integrator : suite.integrators) {
-    if (integrator.name != kGlslOnOpenGlLegendreName && integrator.name != kGlslOnVulkanLegendreName) continue;
+    if (!is_gpu_column_name(integrator.name)) continue;
     out << "- `" << integrator.name << "`, orders 1.." << integrator.max_order << ": "
         << (integrator.not_run_reason.empty() ? integrator.device : integrator.not_run_reason) << "\n";
     any_cpu_driver = any_cpu_driver || is_cpu_driver_column(integrator);
@@ -102,11 +102,12 @@ std::string gpu_section(const StabilitySuite& suite) {
            "formulas instead, with their float error (~eps / r for a polygon of angular size r). A GPU driver has "
            "no such limit and takes the rule everywhere (the GLSL-as-C++ column shows what the rule gives). Since "
            "the rule sums its nodes four at a time (small_polygon_cubature.glsl), every case of this suite fits "
-           "the budget at orders 1..16, and these columns equal the GLSL-as-C++ column there. A CPU driver "
+           "the budget at orders 1..16, and the Legendre columns equal the GLSL-as-C++ column there (the ZHF "
+           "columns show that route's breakdown, as its GLSL-as-C++ column does). A CPU driver "
            "compiles the order-16, 32-vertex query shader slowly (llvmpipe ~13 minutes without its disk cache): "
-           "`--gpu-backends` picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan column "
-           "answers the same queries in a fragment shader (glsl/examples/integrate_queries.frag; its device line "
-           "says so), since lavapipe compiles the compute shader for over 20 minutes per 32-vertex tier "
+           "`--gpu-backends` picks the columns run, `--gpu-max-order` their orders. On lavapipe the Vulkan columns "
+           "answer the same queries in a fragment shader (glsl/examples/integrate_queries.frag; their device lines "
+           "say so), since lavapipe compiles the compute shader for over 20 minutes per 32-vertex tier "
            "(glsl/README.md, \"Vulkan (lavapipe): where the time goes\"); on llvmpipe the OpenGL compute and "
            "fragment shaders agree bit for bit (tests/parity).\n";
     const char* gallivm_perf = std::getenv("GALLIVM_PERF");
@@ -409,7 +410,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> glsl_legendre_names;
   if (glsl_as_cpp_available()) glsl_legendre_names.push_back(kGlslAsCppLegendreName);
   for (const StabilityIntegrator& integrator : integrators)
-    if (integrator.not_run_reason.empty() && !integrator.device.empty()) glsl_legendre_names.push_back(integrator.name);
+    if (integrator.not_run_reason.empty() && is_gpu_legendre_column_name(integrator.name))
+      glsl_legendre_names.push_back(integrator.name);
   const StabilitySuite suite = run_stability_suite(cases, std::move(integrators), options);
   const std::vector<StabilityTarget> targets = stability_targets(glsl_legendre_names);
   std::fprintf(stderr, "shclip-stability-table: the baselines (Arvo, LTC)\n");
