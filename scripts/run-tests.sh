@@ -36,7 +36,8 @@ step_done "Release tests"
 
 echo "== Unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang), and the fuzz short runs"
 # clang, RelWithDebInfo (-O2 -g). clang compiles these programs in half GCC's time (2026-12-21, this
-# VM: 488 s of compile against 1,049 s, the build 301 s against 583 s), and with clang tests/fuzz
+# VM: 55 programs in 488 CPU-s of compile against GCC's 1,049 s for its 58, the build 301 s against
+# 583 s), and with clang tests/fuzz
 # builds the libFuzzer targets, whose short runs (label fuzz) then run here. The GLSL-as-C++ tests
 # need GCC (-fsingle-precision-constant), so the tree leaves them out: they run in the Release tree
 # above (host/monte_carlo's 26 among them).

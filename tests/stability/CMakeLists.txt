@@ -20,7 +20,7 @@ target_compile_options(baseline_stability_test PRIVATE -Wall -Wextra -Wpedantic)
 add_test(NAME baseline_stability_test COMMAND baseline_stability_test)
 set_tests_properties(baseline_stability_test PROPERTIES LABELS stability TIMEOUT 300)
 
-# The GPU columns (GLSL on OpenGL and Vulkan, Legendre, orders 1..16), opt-in with
+# The GPU columns (GLSL on OpenGL and Vulkan, Legendre and ZHF, orders 1..16), opt-in with
 # -DSHCLIP_BUILD_GPU_BACKENDS=ON like the parity tests: on CPU drivers the shader compiles take
 # most of its time (lavapipe more than 15 minutes on 2 busy cores for the order-16, 32-vertex tier),
 # too long for CI. Label gpu, stability. (Its known gaps, three long slivers on the CPU drivers, closed

@@ -3,10 +3,11 @@
 // lavapipe in CI), every case at orders 1..16, against the ground truth (label gpu, stability).
 // A CPU driver runs with the loop budget its backend sets (SHCLIP_SMALL_POLYGON_LOOP_BUDGET): a
 // polygon whose small-polygon rule would exceed it takes the boundary formulas instead, with
-// their float error. Since the rule sums its nodes four at a time every case fits the budget at
-// orders 1..16 (glsl/README.md), so the float Legendre target (<= 1e-4 for N <= 16, thin slivers
-// <= 1e-2) is asserted on every case, on CPU drivers too (until then three long slivers missed it
-// there, asserted as known gaps).
+// their float error. Since the rule sums its nodes four at a time (a quarter of the loop
+// iterations, glsl/README.md) the Legendre columns meet the float Legendre target (<= 1e-4 for
+// N <= 16, thin slivers <= 1e-2) on every case, CPU drivers included, and it is asserted on every
+// case (until then three long slivers missed it there, asserted as known gaps). The ZHF columns
+// are held to no NaN, Inf or rejection only: that route breaks down by construction (docs/stability.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
