@@ -87,7 +87,7 @@ if(SHCLIP_BUILD_TESTS)
   include(GoogleTest)
   foreach(test_name gl_deferred_renderer_test gl_deferred_renderer_mc_test gl_deferred_renderer_lights_test
                     gl_deferred_renderer_emitter_test gl_deferred_renderer_medium_test gl_deferred_renderer_portal_test
-                    gl_deferred_renderer_portal_fog_test
+                    gl_deferred_renderer_portal_fog_test gl_deferred_renderer_portal_shadow_test
                     render_tool_test gl_deferred_renderer_shadow_test gl_deferred_renderer_material_orders_test)
     add_executable(${test_name} ${test_name}.cpp)
     target_link_libraries(${test_name} PRIVATE shclip_host_render GTest::gtest_main)

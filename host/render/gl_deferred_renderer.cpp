@@ -129,17 +129,11 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   drawn.add(SceneFeature::emitters);
   drawn.add(SceneFeature::medium);  // with the sh methods (render)
   drawn.add(SceneFeature::portals);  // with the sh methods (render), in a medium too
-  if (options.shadows && scene_features.has(SceneFeature::shadows)) {
-    // Shadows with sh, sh-legendre and mc (draws_shadows), band-limited emitters included (the
-    // estimator's samples carry the profile); not yet combined with a medium or portals (the
-    // residual's integrand has no transmittance along the eye ray, nor the environment).
-    for (SceneFeature other : {SceneFeature::medium, SceneFeature::portals})
-      if (scene_features.has(other))
-        throw NotImplementedYet(std::string("the scene calls for shadows and ") + scene_feature_name(other) +
-                                ": not implemented yet together in the OpenGL deferred renderer (render it "
-                                "without shadows)");
-    drawn.add(SceneFeature::shadows);
-  }
+  // Shadows with sh, sh-legendre and mc (draws_shadows): of band-limited emitters (the
+  // estimator's samples carry the profile) and portals (the projected environment), in a medium
+  // too (the surfaces' shadowed terms attenuated as the unshadowed ones; the ray-march pass's
+  // in-scattering stays unshadowed: render's comment).
+  if (options.shadows && scene_features.has(SceneFeature::shadows)) drawn.add(SceneFeature::shadows);
   plan_ = make_renderer_plan(scene_features, drawn, "the OpenGL deferred renderer");
 #else
   plan_ = make_renderer_plan(scene_features, drawn,
@@ -712,18 +706,18 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     throw NotImplementedYet(std::string("the scene calls for emitters: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
                             " method (band-limited emitters are drawn by sh, sh-legendre and mc)");
-  if (plan_.features.has(SceneFeature::portals) && !shading_method_uses_order(method))
+  if (plan_.features.has(SceneFeature::portals) && !shading_method_uses_order(method) && method != ShadingMethod::mc)
     throw NotImplementedYet(std::string("the scene calls for portals: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
-                            " method (portals are drawn by sh and sh-legendre)");
+                            " method (portals are drawn by sh, sh-legendre and mc)");
   const bool medium = plan_.features.has(SceneFeature::medium);
   if (medium && !shading_method_uses_order(method))
     throw NotImplementedYet(std::string("the scene calls for medium: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
                             " method (a medium is drawn by sh and sh-legendre)");
   if (draws_shadows(method))
-    shadow_ray_max_steps_ = shadow_ray_max_steps(static_cast<int>(scene_.lights.size()), monte_carlo_samples_per_frame_,
-                                                 gpu::is_cpu_driver(context_->description()));
+    shadow_ray_max_steps_ = shadow_ray_max_steps(static_cast<int>(scene_.lights.size() + scene_.portals.size()),
+                                                 monte_carlo_samples_per_frame_, gpu::is_cpu_driver(context_->description()));
 #endif
   current_order_ = order;
   const bool progressive = method == ShadingMethod::mc || draws_shadows(method);

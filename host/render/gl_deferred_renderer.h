@@ -140,9 +140,13 @@ class GlDeferredRenderer {
   // order is used by sh and sh-legendre (kMinimumShOrder..kMaximumShOrder, else InvalidInput) and
   // ignored by the others. A newly compiled variant first draws one untimed frame (a driver may
   // finish compiling at the first draw). A scene with band-limited emitters is drawn by sh and
-  // sh-legendre only (the polygon projected to order + M - 1, M the profiles' order); the other
-  // methods throw NotImplementedYet for it; so is a scene with portals (the environment projected
-  // to the options' environment_order M once, when the renderer is made).
+  // sh-legendre (the polygon projected to order + M - 1, M the profiles' order) and mc (each
+  // sample times the profile); ltc and arvo throw NotImplementedYet for it. So is a scene with
+  // portals (the environment projected to the options' environment_order M once, when the renderer
+  // is made; mc's samples carry that projection's radiance, so mc converges to the same integral
+  // as the sh methods' portal term). A scene with a medium is drawn by sh and sh-legendre only.
+  // With shadows (draws_shadows) the surfaces' terms are shadowed, in a medium too (attenuated
+  // like the unshadowed ones); the ray-march pass's in-scattering stays unshadowed.
   GlRenderResult render(ShadingMethod method, int order, int frames = 1);
 
   // mc: estimator iterations per pixel, per light, per frame (>= 1, else InvalidInput; default

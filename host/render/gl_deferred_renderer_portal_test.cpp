@@ -162,7 +162,8 @@ TEST(GlDeferredRendererPortals, OtherMethodsRejectPortalsAsNotImplementedYet) {
   std::string error;
   const std::unique_ptr<GlDeferredRenderer> renderer = make_test_renderer<GlDeferredRenderer>(scene, error);
   ASSERT_NE(renderer, nullptr) << error;
-  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo, ShadingMethod::mc}) {
+  // (mc draws portals: gl_deferred_renderer_portal_shadow_test.cpp.)
+  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo}) {
     try {
       renderer->render(method, 2, 1);
       ADD_FAILURE() << shading_method_name(method) << " rendered a portal scene";

@@ -33,7 +33,16 @@ std::string lighting_shader_defines(ShadingMethod method, int order, const std::
       break;
     case ShadingMethod::ltc: defines = "#define SHCLIP_RENDER_METHOD_LTC\n"; break;
     case ShadingMethod::arvo: defines = "#define SHCLIP_RENDER_METHOD_ARVO\n"; break;
-    case ShadingMethod::mc: defines = "#define SHCLIP_RENDER_METHOD_MC\n"; break;
+    case ShadingMethod::mc:
+      defines = "#define SHCLIP_RENDER_METHOD_MC\n";
+      if (portals) {
+        // The environment's radiance along each sample (shaders/portal_environment.glsl) at its
+        // own order; the library's arrays need no more.
+        const std::string environment = std::to_string(environment_order > 0 ? environment_order : emission_order);
+        defines += "#define SHCLIP_MAX_ORDER " + environment + "\n#define SHCLIP_EMISSION_ORDER " + environment +
+                   "\n#define SHCLIP_ENVIRONMENT_ORDER " + environment + "\n";
+      }
+      break;
   }
   return defines + plan.shader_define_block();
 }

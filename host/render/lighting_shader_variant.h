@@ -18,6 +18,8 @@ namespace shclip::host {
 // least environment_order, the environment's own order (SHCLIP_ENVIRONMENT_ORDER,
 // shaders/portal_environment.glsl; 0 or less: emission_order). material_orders (sh methods only):
 // SHCLIP_RENDER_MATERIAL_ORDERS, each material at its own order up to `order` (lighting.frag).
+// mc with portals: SHCLIP_MAX_ORDER, SHCLIP_EMISSION_ORDER and SHCLIP_ENVIRONMENT_ORDER all
+// environment_order (or emission_order), the order of the environment its samples evaluate.
 std::string lighting_shader_defines(ShadingMethod method, int order, const std::string& brdf_sh_defines,
                                     const RenderPlan& plan, int emission_order = 1, bool material_orders = false,
                                     int environment_order = 0);

@@ -293,21 +293,21 @@ TEST_F(RenderTool, EffectsNotImplementedYetAreRejectedAndShadowsWarned) {
   EXPECT_NE(shadowed.err.find("draws the scene unshadowed"), std::string::npos) << shadowed.err;
 }
 
-// The portal scene (issue 7: the sky through a skylight): its features; the reference and sh
-// draw it; ltc, arvo, mc and the Vulkan backend reject it (the GL renderer's error against the
-// reference is gl_deferred_renderer_portal_test's).
+// The portal scene (issue 7: the sky through a skylight): its features; the reference, sh and mc
+// draw it; ltc, arvo and the Vulkan backend reject it (the GL renderer's error against the
+// reference is gl_deferred_renderer_portal_test's, mc's gl_deferred_renderer_portal_shadow_test's).
 TEST_F(RenderTool, RendersThePortalSceneWithTheReferenceAndSh) {
   const std::string window = std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_window.gltf";
   const ToolRun features = run("--features '" + window + "'");
   EXPECT_EQ(features.out, "portals\ndiffuse\n") << features.err;
-  for (const char* method : {"reference", "sh"}) {
+  for (const char* method : {"reference", "sh", "mc"}) {
     const ToolRun drawn = run("'" + window + "' --size 16x9 --quiet --order 3 --frames 1 --method " + method +
                               " --out '" + path("window.exr") + "'");
     EXPECT_EQ(drawn.exit_code, 0) << method << ": " << drawn.err;
     EXPECT_TRUE(fs::exists(path("window.exr"))) << method;
     fs::remove(path("window.exr"));
   }
-  for (const char* method : {"ltc", "arvo", "mc"}) {
+  for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected =
         run("'" + window + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
     EXPECT_EQ(rejected.exit_code, 1) << method;
@@ -412,21 +412,21 @@ TEST_F(RenderTool, OrderAutoPicksAnOrderPerMaterialFromTheErrorBudget) {
 }
 
 // The combined scene (issue 7: a portal window, fog and an occluder, with a quad light): its
-// features; with shadows on (the default) sh and mc reject it before any GL work, as shadows are
-// not combined with a medium or portals yet (--shadows off draws it: gl_deferred_renderer_portal_fog_test
-// against the reference); ltc, arvo and the Vulkan backend reject its medium.
-TEST_F(RenderTool, RejectsTheCombinedSceneWithShadowsAndItsEffectsElsewhere) {
+// features; with shadows on (the default) sh-legendre draws it shadowed (no unshadowed warning);
+// mc rejects its medium, and so do ltc, arvo and the Vulkan backend (the shadowed images' checks
+// are gl_deferred_renderer_portal_shadow_test's).
+TEST_F(RenderTool, DrawsTheCombinedSceneWithShadowsAndRejectsItElsewhere) {
   const std::string room = std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_fog_room.gltf";
   const ToolRun features = run("--features '" + room + "'");
   EXPECT_EQ(features.out, "polygon-lights\nportals\nmedium\nshadows\ndiffuse\nglossy\n") << features.err;
-  for (const char* method : {"sh", "sh-legendre", "mc"}) {
-    const ToolRun rejected =
-        run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
-    EXPECT_EQ(rejected.exit_code, 1) << method;
-    EXPECT_NE(rejected.err.find("the scene calls for shadows and medium: not implemented yet together"),
-              std::string::npos)
-        << method << ": " << rejected.err;
-  }
+  const ToolRun drawn = run("'" + room + "' --size 8x4 --order 2 --frames 2 --method sh-legendre --out '" +
+                            path("room.exr") + "'");
+  EXPECT_EQ(drawn.exit_code, 0) << drawn.err;
+  EXPECT_TRUE(fs::exists(path("room.exr")));
+  EXPECT_EQ(drawn.err.find("unshadowed"), std::string::npos) << drawn.err;
+  const ToolRun mc = run("'" + room + "' --size 8x4 --quiet --method mc --out '" + path("x.exr") + "'");
+  EXPECT_EQ(mc.exit_code, 1);
+  EXPECT_NE(mc.err.find("the scene calls for medium: not implemented yet"), std::string::npos) << mc.err;
   for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected =
         run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");

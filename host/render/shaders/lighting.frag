@@ -104,18 +104,37 @@ struct EmissionProfile {
 layout(std430, binding = 2) readonly buffer EmissionProfiles {
   EmissionProfile emission_profiles[];
 };
-#if defined(SHCLIP_RENDER_PROGRESSIVE)
+#endif
+#if defined(SHCLIP_RENDER_PROGRESSIVE) && (defined(SHCLIP_FEATURE_EMITTERS) || defined(SHCLIP_FEATURE_PORTALS))
 // The Monte Carlo estimator's samples (mc, and the sh methods' occluded residual with shadows)
-// carry the light's profile along their direction: the radiance leaving the light towards the
-// point, sum_l a_l P_l(-w . n) for the direction w from the point to the light.
+// carry the radiance arriving along their direction w (from the point towards the source):
+//   an emitter   its profile, sum_l a_l P_l(-w . n) (the radiance leaving the light towards the point);
+//   a portal     the environment's radiance L_env(w), from its order-M_e projection
+//                (portal_environment.glsl's environment_radiance), so that mc and the residual
+//                converge to the integral of the projected environment that the sh methods'
+//                portal term computes.
+#if defined(SHCLIP_FEATURE_PORTALS)
+#include "shclip/shclip.glsl"
+#include "shclip/ggx_brdf.glsl"  // ShclipShadingFrame
+#include "portal_environment.glsl"
+#endif
+#if defined(SHCLIP_FEATURE_EMITTERS)
 #include "legendre_series.glsl"
-int render_estimated_light = 0;  // the light monte_carlo_light_estimate samples
-float render_emission_factor(vec3 direction_to_light) {
-  return legendre_series(emission_profiles[render_estimated_light].legendre, 16,
-                         -dot(direction_to_light, emission_profiles[render_estimated_light].normal.xyz));
+#endif
+int render_estimated_light = 0;    // the light monte_carlo_light_estimate samples
+int render_estimated_portal = -1;  // >= 0: the portal monte_carlo_portal_estimate samples instead
+vec3 render_emission_factor(vec3 direction) {
+  vec3 factor = vec3(1.0);
+#if defined(SHCLIP_FEATURE_EMITTERS)
+  factor = vec3(legendre_series(emission_profiles[render_estimated_light].legendre, 16,
+                                -dot(direction, emission_profiles[render_estimated_light].normal.xyz)));
+#endif
+#if defined(SHCLIP_FEATURE_PORTALS)
+  if (render_estimated_portal >= 0) factor = environment_radiance(render_portals[render_estimated_portal].environment, direction);
+#endif
+  return factor;
 }
 #define SHCLIP_MC_EMISSION_FACTOR(light, l) render_emission_factor(shclip_mc_world_direction(light, l))
-#endif
 #endif
 
 #if defined(SHCLIP_RENDER_METHOD_SH)
@@ -143,8 +162,8 @@ float render_emission_factor(vec3 direction_to_light) {
 #if defined(SHCLIP_FEATURE_EMITTERS) && (!(defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_METHOD_MC)) || defined(SHCLIP_RENDER_VULKAN))
 #error "SHCLIP_FEATURE_EMITTERS: band-limited emitters are not implemented yet in the lighting pass but for the sh methods and mc under OpenGL (issue 7)"
 #endif
-#if defined(SHCLIP_FEATURE_PORTALS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
-#error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass but for the sh methods under OpenGL (issue 7)"
+#if defined(SHCLIP_FEATURE_PORTALS) && (!(defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_METHOD_MC)) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_FEATURE_PORTALS: portals onto an environment map are not implemented yet in the lighting pass but for the sh methods and mc under OpenGL (issue 7)"
 #endif
 #if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
 #error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
@@ -273,26 +292,53 @@ struct SurfacePoint {
 };
 
 #if defined(SHCLIP_RENDER_PROGRESSIVE)
-// One frame's Monte Carlo estimate of the outgoing radiance towards the viewer from one light
-// (unshadowed; with shadows, SHCLIP_MC_INTEGRAND's integrand): the mean of mc_samples_per_frame MIS
-// iterations. Every (pixel, frame, light) gets its own seed, so frames are independent and their
-// running mean converges to the reference.
-vec3 monte_carlo_light_estimate(int light, SurfacePoint point) {
-  vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES];
-  int count = min(render_lights[light].vertex_count, SHCLIP_MC_MAX_LIGHT_VERTICES);
-  for (int k = 0; k < count; ++k) vertices[k] = render_lights[light].vertices[k].xyz;
+// The sources whose samples get their own seeds: the lights, then the portals.
+#if defined(SHCLIP_FEATURE_PORTALS)
+#define RENDER_SAMPLED_SOURCE_COUNT (light_count + portal_count)
+#else
+#define RENDER_SAMPLED_SOURCE_COUNT light_count
+#endif
+
+// One frame's Monte Carlo estimate of the outgoing radiance towards the viewer from one source, a
+// polygon of `count` world-space vertices of uniform `radiance` (times render_emission_factor's
+// along each sample with emitters or portals), unshadowed or, with shadows, SHCLIP_MC_INTEGRAND's
+// integrand: the mean of mc_samples_per_frame MIS iterations. Every (pixel, frame, source) gets its
+// own seed, source = the light's index or light_count + the portal's, so frames are independent and
+// their running mean converges to the reference.
+vec3 monte_carlo_source_estimate(vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES], int count, vec3 radiance, bool two_sided,
+                                 int source, SurfacePoint point) {
   ShclipGgxMaterial material;
   material.alpha = point.roughness * point.roughness;
   material.f0 = point.specular_f0;
   material.diffuse_albedo = point.diffuse_albedo;
-  uvec3 seed = uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * light_count + light));
+  uvec3 seed = uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * RENDER_SAMPLED_SOURCE_COUNT + source));
+  return shclip_mc_estimate_polygon_light(point.position, point.frame.normal, camera_position - point.position,
+                                          material, vertices, count, radiance, two_sided, seed, mc_samples_per_frame);
+}
+
+vec3 monte_carlo_light_estimate(int light, SurfacePoint point) {
+  vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES];
+  int count = min(render_lights[light].vertex_count, SHCLIP_MC_MAX_LIGHT_VERTICES);
+  for (int k = 0; k < count; ++k) vertices[k] = render_lights[light].vertices[k].xyz;
 #if defined(SHCLIP_FEATURE_EMITTERS)
   render_estimated_light = light;  // render_emission_factor's light
 #endif
-  return shclip_mc_estimate_polygon_light(point.position, point.frame.normal, camera_position - point.position,
-                                          material, vertices, count, render_lights[light].radiance.rgb,
-                                          render_lights[light].two_sided != 0, seed, mc_samples_per_frame);
+  return monte_carlo_source_estimate(vertices, count, render_lights[light].radiance.rgb,
+                                     render_lights[light].two_sided != 0, light, point);
 }
+
+#if defined(SHCLIP_FEATURE_PORTALS)
+// The same through a portal (one-sided), each sample carrying the environment's radiance.
+vec3 monte_carlo_portal_estimate(int portal, SurfacePoint point) {
+  vec3 vertices[SHCLIP_MC_MAX_LIGHT_VERTICES];
+  int count = min(render_portals[portal].vertex_count, SHCLIP_MC_MAX_LIGHT_VERTICES);
+  for (int k = 0; k < count; ++k) vertices[k] = render_portals[portal].vertices[k].xyz;
+  render_estimated_portal = portal;  // render_emission_factor's environment
+  vec3 estimate = monte_carlo_source_estimate(vertices, count, vec3(1.0), false, light_count + portal, point);
+  render_estimated_portal = -1;
+  return estimate;
+}
+#endif
 #endif
 
 #if defined(SHCLIP_RENDER_METHOD_MC)
@@ -392,7 +438,14 @@ vec3 light_contribution(int light, SurfacePoint point) {
 #endif  // SHCLIP_RENDER_METHOD_MC
 
 #if defined(SHCLIP_FEATURE_PORTALS)
+#if defined(SHCLIP_RENDER_METHOD_MC)
+// mc through a portal: the estimator with the environment's radiance along each sample.
+vec3 portal_contribution(int portal, SurfacePoint point) {
+  return monte_carlo_portal_estimate(portal, point);
+}
+#else
 #include "portal_lighting.glsl"
+#endif
 #if defined(SHCLIP_FEATURE_MEDIUM)
 // The portal's transmittance to a point, taken at the polygon's centre (its vertex mean), as a
 // light's (the environment is the radiance arriving at the portal).

@@ -61,4 +61,32 @@ void environment_in_shading_frame(int environment, ShclipShadingFrame frame,
   }
 }
 
+// The environment's radiance along a world direction w, from the same order-M_e projection:
+// L(w) = sum_l c_l . y_l(w) with c_lm = sum_d beta_(l, d) y_lm(w_d) (above, with F the identity),
+// and sum_m y_lm(a) y_lm(b) = (2l + 1) / (4 pi) P_l(a . b) (the addition theorem), so
+//   L(w) = sum_(d < 2 M_e - 1) sum_(l >= (d + 1) / 2) beta_(l, d) (2l + 1) / (4 pi) P_l(w_d . w),
+// P_l by Bonnet's recurrence, (l + 1) P_(l+1) = (2l + 1) x P_l - l P_(l-1): (2 M_e - 1) M_e
+// multiply-adds per channel, no SH evaluation. The radiance that the Monte Carlo estimator's
+// samples through a portal carry (lighting.frag: mc, and the sh methods' shadow residual), so that
+// both converge to the integral of the projected environment, as the sh methods' portal term does.
+vec3 environment_radiance(int environment, vec3 direction) {
+  vec3 radiance = vec3(0.0);
+  int base = environment * SHCLIP_ENVIRONMENT_WEIGHT_COUNT;
+  for (int d = 0; d < 2 * SHCLIP_ENVIRONMENT_ORDER - 1; ++d) {
+    float x = dot(shclip_zonal_lobe_direction(d), direction);
+    float legendre = 1.0;  // P_l(x)
+    float previous = 0.0;  // P_(l-1)(x)
+    for (int l = 0; l < SHCLIP_ENVIRONMENT_ORDER; ++l) {
+      // Band l uses the directions d < 2l + 1 (the index stays inside the weights for the others,
+      // which are multiplied by 0).
+      float used = d < 2 * l + 1 ? float(2 * l + 1) / float(SHCLIP_FOUR_PI) : 0.0;
+      radiance += environment_lobe_weights[base + min(l * l + d, SHCLIP_ENVIRONMENT_WEIGHT_COUNT - 1)].rgb * (used * legendre);
+      float next = (float(2 * l + 1) * x * legendre - float(l) * previous) / float(l + 1);
+      previous = legendre;
+      legendre = next;
+    }
+  }
+  return radiance;
+}
+
 #endif  // SHCLIP_RENDER_PORTAL_ENVIRONMENT

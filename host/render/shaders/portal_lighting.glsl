@@ -1,6 +1,7 @@
 // shclip-render lighting pass: portal-masked environment light for the sh methods (OpenGL),
 // included by lighting.frag under SHCLIP_FEATURE_PORTALS (Belcour et al. 2018, Sec. 5.1, Eq. 13).
-// Needs lighting.frag's SurfacePoint and TripleProduct table and the defines SHCLIP_BRDF_ORDER N,
+// Needs lighting.frag's SurfacePoint, TripleProduct table (and, with shadows,
+// monte_carlo_portal_estimate) and the defines SHCLIP_BRDF_ORDER N,
 // SHCLIP_EMISSION_ORDER M (here: the environment's SH order) and SHCLIP_MAX_ORDER = N + M - 1.
 //
 // Per pixel and portal:
@@ -24,7 +25,8 @@
 
 #include "portal_environment.glsl"
 
-// The outgoing radiance towards the viewer from the environment through one portal (unshadowed).
+// The outgoing radiance towards the viewer from the environment through one portal (unshadowed;
+// with SHCLIP_FEATURE_SHADOWS plus the occluded residual's estimate).
 vec3 portal_contribution(int portal, SurfacePoint point) {
   vec3 directions[SHCLIP_MAX_POLYGON_VERTICES];
   int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
@@ -60,7 +62,14 @@ vec3 portal_contribution(int portal, SurfacePoint point) {
   vec3 brdf_integral = vec3(point.specular_f0.r * red_parts.x + red_parts.y + point.diffuse_albedo.r * red_parts.z,
                             point.specular_f0.g * green_parts.x + green_parts.y + point.diffuse_albedo.g * green_parts.z,
                             point.specular_f0.b * blue_parts.x + blue_parts.y + point.diffuse_albedo.b * blue_parts.z);
+#if defined(SHCLIP_FEATURE_SHADOWS)
+  // The control variate (Belcour et al. 2018, Eq. 17), as a light's (lighting.frag): the
+  // unoccluded SH integral plus the Monte Carlo estimate of the occluded residual, whose samples
+  // carry the same projected environment (environment_radiance).
+  return above_horizon * facing * brdf_integral + monte_carlo_portal_estimate(portal, point);
+#else
   return above_horizon * facing * brdf_integral;
+#endif
 }
 
 #endif  // SHCLIP_RENDER_PORTAL_LIGHTING
