@@ -81,7 +81,8 @@ unsigned static_storage_buffer(const gpu::GlFunctions& gl, std::vector<std::int3
 }  // namespace
 
 int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
-                                  int portal_count, int portal_order, bool zhf_projection) {
+                                  int portal_count, int portal_order, bool zhf_projection, int shadow_ray_steps,
+                                  int environment_order) {
   if (!cpu_driver || light_count + portal_count <= 0) return std::max(1, requested);
   // Half of the CPU drivers' 65535 loop iterations (gpu::cpu_driver_loop_budget with one integration).
   const long long budget = gpu::cpu_driver_loop_budget(1);
@@ -90,7 +91,11 @@ int medium_march_steps_for_driver(int requested, int light_count, int max_vertic
       static_cast<long long>(portal_count) *
           ((zhf_projection ? (2 * portal_order - 1) * (max_vertices * (portal_order + 6) + portal_order + 4)
                            : max_vertices * (portal_order + 10)) +
-           portal_order * portal_order + 32);
+           portal_order * portal_order + 32) +
+      (shadow_ray_steps > 0
+           ? static_cast<long long>(light_count + portal_count) * (shadow_ray_steps + 8 * max_vertices + order + 16) +
+                 static_cast<long long>(portal_count) * environment_order * (2 * environment_order - 1)
+           : 0LL);
   return static_cast<int>(std::max(1LL, std::min<long long>(requested, budget / per_step)));
 }
 
@@ -298,6 +303,8 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   if (plan_.features.has(SceneFeature::medium)) {
     make_target(medium_texture_, GL_RGBA32F, GL_RGBA);
     medium_region_ = medium_region(scene);
+    if (plan_.features.has(SceneFeature::shadows))
+      for (unsigned& texture : medium_residual_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
   }
 #endif
   gl.BindTexture(GL_TEXTURE_2D, 0);
@@ -351,6 +358,7 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   for (const auto& [key, program] : ray_march_programs_) gl.DeleteProgram(program);
   if (medium_framebuffer_) gl.DeleteFramebuffers(1, &medium_framebuffer_);
   if (medium_texture_) gl.DeleteTextures(1, &medium_texture_);
+  if (medium_residual_textures_[0]) gl.DeleteTextures(2, medium_residual_textures_);
   if (gbuffer_program_) gl.DeleteProgram(gbuffer_program_);
   if (gbuffer_framebuffer_) gl.DeleteFramebuffers(1, &gbuffer_framebuffer_);
   if (lighting_framebuffer_) gl.DeleteFramebuffers(1, &lighting_framebuffer_);
@@ -447,7 +455,7 @@ unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, 
   const unsigned program = context_->build_program(
       {{GL_VERTEX_SHADER, gpu::kRenderFullScreenTriangleSource},
        {GL_FRAGMENT_SHADER, ray_march_shader_source(method, order, gpu::driver_defines(context_->description(), integrations),
-                                                    environment_order_)}},
+                                                    environment_order_, draws_shadows(method))}},
       error);
   if (!program)
     throw std::runtime_error(std::string("the ray-march shader (") + shading_method_name(method) + ", order " +
@@ -477,10 +485,21 @@ unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, 
   return program;
 }
 
-void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps) {
+void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps, bool shadowed, int monte_carlo_frame) {
   const gpu::GlFunctions& gl = context_->gl();
   const HomogeneousMedium& medium = *scene_.medium;
   gl.BindFramebuffer(GL_FRAMEBUFFER, medium_framebuffer_);
+  if (shadowed) {
+    // The residual's running mean (ray_march.frag, location 1): last frame's target becomes the
+    // history this frame reads (frame 0 ignores it).
+    std::swap(medium_residual_textures_[0], medium_residual_textures_[1]);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, medium_residual_textures_[0], 0);
+    const GLenum targets[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    gl.DrawBuffers(2, targets);
+  } else {
+    const GLenum target = GL_COLOR_ATTACHMENT0;
+    gl.DrawBuffers(1, &target);
+  }
   gl.Viewport(0, 0, width_, height_);
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
@@ -516,12 +535,25 @@ void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps) 
   gl.BindTexture(GL_TEXTURE_2D, gbuffer_textures_[0]);
   gl.ActiveTexture(GL_TEXTURE7);
   gl.BindTexture(GL_TEXTURE_2D, radiance_texture_);
+  if (shadowed) {
+    gl.ActiveTexture(GL_TEXTURE8);
+    gl.BindTexture(GL_TEXTURE_2D, medium_residual_textures_[1]);
+    // The occluders' BVH and the shadow rays (shaders/lighting_shadows.glsl), the random numbers'
+    // frame (as the lighting pass's).
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, shadow_bvh_buffers_[0]);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, shadow_bvh_buffers_[1]);
+    gl.Uniform1i(location("shclip_bvh_node_count"), shadow_bvh_node_count_);
+    gl.Uniform1f(location("visibility_epsilon"), shadow_ray_epsilon_);
+    gl.Uniform1i(location("visibility_max_steps"), medium_shadow_ray_max_steps(gpu::is_cpu_driver(context_->description())));
+    gl.Uniform1i(location("mc_frame_index"), monte_carlo_frame);
+    gl.Uniform1i(location("mc_first_frame"), monte_carlo_first_frame_);
+  }
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
   if (const auto found = portal_phase_product_buffers_.find(order); found != portal_phase_product_buffers_.end()) {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, portal_buffer_);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, environment_weight_buffer_);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, found->second.first);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
     gl.Uniform1i(location("portal_count"), static_cast<GLint>(scene_.portals.size()));
     gl.Uniform1i(location("portal_phase_product_count"), found->second.second);
   }
@@ -735,10 +767,12 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
       max_vertices = std::max(max_vertices, static_cast<int>(light.vertices.size()));
     for (const PolygonPortal& portal : scene_.portals)
       max_vertices = std::max(max_vertices, static_cast<int>(portal.vertices.size()));
+    const bool cpu_driver = gpu::is_cpu_driver(context_->description());
     march_steps = medium_march_steps_for_driver(
-        medium_march_steps_, static_cast<int>(scene_.lights.size()), max_vertices, order,
-        gpu::is_cpu_driver(context_->description()), environment_order_ > 0 ? static_cast<int>(scene_.portals.size()) : 0,
-        order + environment_order_ - 1, method == ShadingMethod::sh);
+        medium_march_steps_, static_cast<int>(scene_.lights.size()), max_vertices, order, cpu_driver,
+        environment_order_ > 0 ? static_cast<int>(scene_.portals.size()) : 0, order + environment_order_ - 1,
+        method == ShadingMethod::sh, draws_shadows(method) ? medium_shadow_ray_max_steps(cpu_driver) : 0,
+        environment_order_);
     last_medium_march_steps_ = march_steps;
     new_variant = new_variant || !ray_march_programs_.count({method, order, march_steps});
     march_program = ray_march_program(method, order, march_steps, result.compile_seconds);
@@ -749,7 +783,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     draw_gbuffer();
     draw_lighting(program);
 #if SHCLIP_RENDER_EFFECTS
-    if (medium) draw_ray_march(march_program, order, march_steps);
+    if (medium) draw_ray_march(march_program, order, march_steps, progressive);
 #endif
     gl.Finish();
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -769,7 +803,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     draw_lighting(program, frame);
     gl.EndQuery(GL_TIME_ELAPSED);
 #if SHCLIP_RENDER_EFFECTS
-    if (medium) draw_ray_march(march_program, order, march_steps);
+    if (medium) draw_ray_march(march_program, order, march_steps, progressive, frame);
 #endif
     gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.Finish();

@@ -25,7 +25,8 @@
 //      scattering of the lights along it, by a midpoint rule of medium_march_steps() steps, the
 //      phase lobe integrated over each light's polygon at the render's SH order; the lighting
 //      pass then attenuates each light's contribution from its centre (host/reference/README.md,
-//      "The medium").
+//      "The medium"). With shadows the march adds the in-scattering's occluded residual, one
+//      sample per step and source, its running mean over frames in a second target (ping-pong).
 // Times come from GL timer queries (GL_TIME_ELAPSED around the lighting pass, GL_TIMESTAMP
 // counters around the whole frame) and from the CPU clock around each frame (glFinish included).
 #pragma once
@@ -63,8 +64,13 @@ inline constexpr int kDefaultMediumMarchSteps = 64;
 // other half is the small-polygon rule's budget); at least 1. (The ZHF estimate is an upper guess:
 // on portal_fog_room at orders 4 and 3, 64 steps gave sh a background error of 0.23 against
 // sh-legendre's 0.0023, the loop counter exhausted; 40 steps, what it now allows, 0.0025.)
+// With shadows (shadow_ray_steps > 0, the march's bound on a shadow ray's nodes) each step adds
+// per source (light or portal) one residual sample, (light_count + portal_count) x
+// (shadow_ray_steps + 8 max_vertices + order + 16), and per portal its environment's radiance
+// along the sample, portal_count x M (2M - 1) for the environment's order M.
 int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
-                                  int portal_count = 0, int portal_order = 0, bool zhf_projection = false);
+                                  int portal_count = 0, int portal_order = 0, bool zhf_projection = false,
+                                  int shadow_ray_steps = 0, int environment_order = 0);
 
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
@@ -184,7 +190,9 @@ class GlDeferredRenderer {
   // monte_carlo_frame: the mc frame index (the other methods ignore it).
   void draw_lighting(unsigned program, int monte_carlo_frame = 0);
   unsigned ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds);
-  void draw_ray_march(unsigned program, int order, int steps);
+  // shadowed: the variant with the occluded residual; monte_carlo_frame: the progressive frame
+  // index (the residual's running mean).
+  void draw_ray_march(unsigned program, int order, int steps, bool shadowed, int monte_carlo_frame = 0);
   RgbImage read_radiance();
 
   std::unique_ptr<gpu::GlContext> context_;
@@ -206,6 +214,8 @@ class GlDeferredRenderer {
   std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
   // The medium (plan_ has medium): the ray-march target and its programs per (method, order, steps).
   unsigned medium_framebuffer_ = 0, medium_texture_ = 0;
+  // With shadows: the march's residual mean, [0] this frame's target, [1] the previous frames'.
+  unsigned medium_residual_textures_[2] = {0, 0};
   std::map<std::tuple<ShadingMethod, int, int>, unsigned> ray_march_programs_;
   int medium_march_steps_ = kDefaultMediumMarchSteps, last_medium_march_steps_ = 0;
   AxisAlignedBox medium_region_;

@@ -3,8 +3,8 @@
 // environment integrated over the portal by quadrature at each march node), on the combined scene
 // assets/scenes/portal_fog_room.gltf (a quad light and a skylight portal onto
 // assets/environments/sky.exr over a floor in fog, a sphere that could shadow the floor), drawn
-// unshadowed (shadows together with a medium or portals are rejected; the last test). Without an
-// OpenGL context every test FAILS with the EGL error.
+// unshadowed, as the reference is (its shadows: gl_deferred_renderer_portal_shadow_test.cpp).
+// Without an OpenGL context every test FAILS with the EGL error.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -56,7 +56,7 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
 }
 
 std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines,
-                                    int environment_order) {
+                                    int environment_order, bool shadows) {
   const std::string integrator =
       method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n";
   const std::string portals = environment_order > 0 ? "#define SHCLIP_FEATURE_PORTALS\n#define SHCLIP_EMISSION_ORDER " +
@@ -65,7 +65,8 @@ std::string ray_march_shader_source(ShadingMethod method, int order, const std::
   const int max_order = environment_order > 0 ? order + environment_order - 1 : order;
   return gpu::insert_after_version(gpu::kRenderRayMarchFragmentSource,
                                    "#define SHCLIP_PHASE_ORDER " + std::to_string(order) + "\n#define SHCLIP_MAX_ORDER " +
-                                       std::to_string(max_order) + "\n" + portals + integrator + driver_defines);
+                                       std::to_string(max_order) + "\n" + portals + integrator +
+                                       (shadows ? "#define SHCLIP_FEATURE_SHADOWS\n" : "") + driver_defines);
 }
 
 }  // namespace shclip::host

@@ -34,8 +34,9 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
 // method: the phase lobe integrated at `order` (SHCLIP_PHASE_ORDER), with sh's integrator (ZHF) or
 // sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget). environment_order
 // M > 0: a scene with portals (SHCLIP_FEATURE_PORTALS, SHCLIP_EMISSION_ORDER M, the portals
-// projected at SHCLIP_MAX_ORDER = order + M - 1); 0: none (SHCLIP_MAX_ORDER = order).
+// projected at SHCLIP_MAX_ORDER = order + M - 1); 0: none (SHCLIP_MAX_ORDER = order). shadows:
+// SHCLIP_FEATURE_SHADOWS, the in-scattering's occluded residual (control variates, ray_march.frag).
 std::string ray_march_shader_source(ShadingMethod method, int order, const std::string& driver_defines,
-                                    int environment_order = 0);
+                                    int environment_order = 0, bool shadows = false);
 
 }  // namespace shclip::host

@@ -195,6 +195,22 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
   ASSERT_EQ(march_preprocessed.exit_code, 0) << march_preprocessed.output;
   EXPECT_TRUE(contains(march_preprocessed.output, "shclip_single_lobe_zonal_integrals(polygon, direction"));
   EXPECT_FALSE(contains(march_preprocessed.output, "portal_inscattering"));
+  EXPECT_FALSE(contains(march_preprocessed.output, "occluded_inscattering"));
+  EXPECT_FALSE(contains(march_preprocessed.output, "shclip_trace_visibility"));
+  // Shadows in the medium: the march's occluded residual per step (lights, and portals with them)
+  // and its running mean.
+  for (const int environment_order : {0, 3}) {
+    SCOPED_TRACE(environment_order);
+    const Preprocessed shadowed_march =
+        preprocess(ray_march_shader_source(ShadingMethod::sh_legendre, 4, "", environment_order, true));
+    ASSERT_EQ(shadowed_march.exit_code, 0) << shadowed_march.output;
+    EXPECT_TRUE(contains(shadowed_march.output, "light_occluded_inscattering(light, x, direction, i)"));
+    EXPECT_TRUE(contains(shadowed_march.output, "shclip_trace_visibility(origin, direction"));
+    EXPECT_TRUE(contains(shadowed_march.output, "return visibility - 1.0;"));
+    EXPECT_TRUE(contains(shadowed_march.output, "texelFetch(residual_previous_mean, pixel, 0)"));
+    EXPECT_EQ(contains(shadowed_march.output, "portal_occluded_inscattering(portal, x, direction, i)"),
+              environment_order > 0);
+  }
   // Portals in the medium: the march's portal term (the polygon at order 5 + 3 - 1), and the
   // lighting pass's portal term attenuated from the portal's centre (sh methods).
   const std::string portal_march = ray_march_shader_source(ShadingMethod::sh, 5, "", 3);
@@ -207,6 +223,18 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
       preprocess(lighting_shader_source(ShadingMethod::sh_legendre, 3, kBrdfShDefines, portal_medium, 3));
   ASSERT_EQ(portal_lighting.exit_code, 0) << portal_lighting.output;
   EXPECT_TRUE(contains(portal_lighting.output, "radiance += medium_portal_transmittance(portal, "));
+  // Portals under mc: the estimator's samples carry the environment's radiance; with shadows the
+  // sh methods add the portal's residual.
+  const RenderPlan portals_alone = make_render_plan(SceneFeatureSet{SceneFeature::portals});
+  const Preprocessed mc_portals = preprocess(lighting_shader_source(ShadingMethod::mc, 0, "", portals_alone, 3, false, 3));
+  ASSERT_EQ(mc_portals.exit_code, 0) << mc_portals.output;
+  EXPECT_TRUE(contains(mc_portals.output, "return monte_carlo_portal_estimate(portal, point);"));
+  EXPECT_TRUE(contains(mc_portals.output, "factor = environment_radiance("));
+  const RenderPlan shadowed_portals = make_render_plan(SceneFeatureSet{SceneFeature::portals, SceneFeature::shadows});
+  const Preprocessed sh_shadowed_portals =
+      preprocess(lighting_shader_source(ShadingMethod::sh_legendre, 3, kBrdfShDefines, shadowed_portals, 3, false, 3));
+  ASSERT_EQ(sh_shadowed_portals.exit_code, 0) << sh_shadowed_portals.output;
+  EXPECT_TRUE(contains(sh_shadowed_portals.output, "brdf_integral + monte_carlo_portal_estimate(portal, point)"));
   // Without polygon lights the light loop is left out.
   const Preprocessed no_lights = preprocess(lighting_shader_source(ShadingMethod::ltc, 0, "", make_render_plan({})));
   ASSERT_EQ(no_lights.exit_code, 0) << no_lights.output;

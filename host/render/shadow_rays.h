@@ -33,4 +33,11 @@ inline constexpr int kShadowRayMaximumSteps = 1024;
 inline constexpr int kShadowRayMinimumSteps = 64;
 int shadow_ray_max_steps(int light_count, int samples_per_frame, bool cpu_driver);
 
+// The ray-march pass's shadow rays (one per step and source): kShadowRayMinimumSteps nodes each on
+// a CPU driver, whose loop budget the march's steps share (medium_march_steps_for_driver counts
+// them), else kShadowRayMaximumSteps.
+inline int medium_shadow_ray_max_steps(bool cpu_driver) {
+  return cpu_driver ? kShadowRayMinimumSteps : kShadowRayMaximumSteps;
+}
+
 }  // namespace shclip::host

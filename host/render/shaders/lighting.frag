@@ -38,24 +38,28 @@
 //                                  light's vertex mean (the transmittance at the polygon centre);
 //                                  the eye ray's attenuation and in-scattering are the ray-march
 //                                  pass's (shaders/ray_march.frag)
-//   SHCLIP_FEATURE_PORTALS         portal-masked environment light, for the sh methods under
-//                                  OpenGL (shaders/portal_lighting.glsl), with SHCLIP_BRDF_ORDER N,
+//   SHCLIP_FEATURE_PORTALS         portal-masked environment light, for the sh methods and mc under
+//                                  OpenGL. sh (shaders/portal_lighting.glsl), with SHCLIP_BRDF_ORDER N,
 //                                  SHCLIP_EMISSION_ORDER M (the order of the product's second
 //                                  factor: the environment's, and the emission profiles' in a scene
 //                                  with both), SHCLIP_ENVIRONMENT_ORDER M_e <= M (the
 //                                  environment's own order; its bands l >= M_e are 0 in the
 //                                  product) and SHCLIP_MAX_ORDER = N + M - 1: the environment's SH
 //                                  vector rotated into the shading frame, multiplied with the BRDF
-//                                  by the triple-product table and integrated over each portal
-//                                  (unshadowed: the renderer rejects portals with shadows); with
-//                                  SHCLIP_FEATURE_MEDIUM each portal's share is attenuated as a
-//                                  light's, at the portal's vertex mean
+//                                  by the triple-product table and integrated over each portal;
+//                                  mc (and the sh methods' shadow residual): the estimator over the
+//                                  portal, each sample times the environment's radiance from the
+//                                  same order-M_e projection (portal_environment.glsl's
+//                                  environment_radiance). With SHCLIP_FEATURE_MEDIUM each portal's
+//                                  share is attenuated as a light's, at the portal's vertex mean
 //   SHCLIP_FEATURE_SHADOWS         shadows (OpenGL; sh, sh-legendre, mc): shadow rays against the
 //                                  scene's BVH (shaders/lighting_shadows.glsl). mc multiplies each
-//                                  sample by its visibility; the sh methods add to each light's SH
-//                                  integral the Monte Carlo estimate of its occluded residual (the
-//                                  control variate, Belcour et al. 2018, Eq. 17), and become
-//                                  progressive like mc (the running mean over frames)
+//                                  sample by its visibility; the sh methods add to each light's and
+//                                  portal's SH integral the Monte Carlo estimate of its occluded
+//                                  residual (the control variate, Belcour et al. 2018, Eq. 17), and
+//                                  become progressive like mc (the running mean over frames). In a
+//                                  medium the shadowed terms are attenuated as the unshadowed ones
+//                                  (the in-scattering's shadows are ray_march.frag's)
 //   SHCLIP_RENDER_MATERIAL_ORDERS  per-material SH orders (OpenGL sh methods, polygon lights; the
 //                                  host rejects it with emitters or portals): a surface of material
 //                                  k is integrated at order min(material_sh_orders[k],
@@ -63,7 +67,7 @@
 //                                  orders chosen by the host from an error budget
 //                                  (host/brdf_sh/material_order.h); without it every surface at
 //                                  SHCLIP_MAX_ORDER
-//   SHCLIP_FEATURE_PORTALS for the other methods or under Vulkan, SHCLIP_FEATURE_SHADOWS for ltc,
+//   SHCLIP_FEATURE_PORTALS for ltc, arvo or under Vulkan, SHCLIP_FEATURE_SHADOWS for ltc,
 //                                  arvo or under Vulkan (and EMITTERS for the other methods, MEDIUM
 //                                  under Vulkan): not implemented yet (issue 7): each stops the
 //                                  compile with an #error naming it (the renderers reject such

@@ -19,10 +19,21 @@
 // table, binding 6: the product of the zonal phase lobe's order-N vector and the environment,
 // exact to order N + M - 1), and p(x) the portal's basis integrals in F at order N + M - 1
 // (per step). One-sided: nothing from behind the portal's plane.
+// Shadows (SHCLIP_FEATURE_SHADOWS; control variates, Belcour et al. 2018, Sec. 5.2, Eq. 17, applied
+// to Eq. 15-16): at each step and source the integral above times the visibility V(x, w) is the SH
+// integral plus the occluded residual, the integral of p_N(w . d) L(w) (V(x, w) - 1) over the
+// polygon, estimated by one direction uniform in solid angle over it (the Monte Carlo estimator's
+// light sampling, shaders/monte_carlo_lighting.glsl, with its winding signs for concave polygons)
+// and a shadow ray against the scene's BVH (shaders/lighting_shadows.glsl). p_N is the phase lobe's
+// order-N truncation sum_l w_l P_l, the lobe the SH term integrates, and L a light's radiance or a
+// portal's environment_radiance (the projected environment), so the estimate converges to the
+// shadowed integral of what the unshadowed pass integrates. The residual is the progressive part:
+// location 1 receives its running mean over frames (mc_frame_index, residual_previous_mean: the
+// mean of frames 0..k-1), location 0 the pixel's radiance with it.
 // The host inserts after the version line: SHCLIP_PHASE_ORDER N (the order of the phase lobe) and
 // SHCLIP_MAX_ORDER (N, or N + M - 1 with portals, with SHCLIP_EMISSION_ORDER M and
-// SHCLIP_FEATURE_PORTALS), SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, and a CPU driver's
-// loop budget.
+// SHCLIP_FEATURE_PORTALS), SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, a CPU driver's
+// loop budget, and SHCLIP_FEATURE_SHADOWS for a shadowed render.
 // Loops run to uniform bounds with straight-line bodies (glsl/README.md).
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -39,7 +50,7 @@ struct PortalPhaseProduct {
   float value;
   int padding;
 };
-layout(std430, binding = 6) readonly buffer PortalPhaseProducts {
+layout(std430, binding = 3) readonly buffer PortalPhaseProducts {
   PortalPhaseProduct portal_phase_products[];
 };
 uniform int portal_phase_product_count;
@@ -74,6 +85,91 @@ uniform int medium_march_steps;
 uniform float phase_weights[SHCLIP_PHASE_ORDER];  // w_l above
 
 layout(location = 0) out vec4 color;
+
+#if defined(SHCLIP_FEATURE_SHADOWS)
+#include "lighting_shadows.glsl"  // the BVH (bindings 6, 7), the shadow rays, SHCLIP_MC_INTEGRAND 2 (V - 1)
+#define SHCLIP_MC_MAX_LIGHT_VERTICES SHCLIP_MAX_POLYGON_VERTICES
+#include "shaders/monte_carlo_lighting.glsl"  // light sampling and shclip_mc_integrand_factor
+uniform int mc_frame_index;  // k: this frame's index in the progressive sequence, from 0
+uniform int mc_first_frame;  // the seed's frame is mc_first_frame + k
+layout(binding = 8) uniform sampler2D residual_previous_mean;  // the residual's mean of frames 0..k-1
+layout(location = 1) out vec4 residual_mean;
+
+// p_N(x) = sum_(l < N) w_l P_l(x), P_l by Bonnet's recurrence (a straight-line loop body).
+float truncated_phase(float x) {
+  float sum = 0.0;
+  float legendre = 1.0, previous = 0.0;  // P_l, P_(l-1)
+  for (int l = 0; l < SHCLIP_PHASE_ORDER; ++l) {
+    sum += phase_weights[l] * legendre;
+    float next = (float(2 * l + 1) * x * legendre - float(l) * previous) / float(l + 1);
+    previous = legendre;
+    legendre = next;
+  }
+  return sum;
+}
+
+// One sample of the occluded residual at x for the eye ray direction d, of the polygon of `count`
+// world-space vertices (sidedness as for the SH term): s_t Omega p_N(w . d) (V(x, w) - 1) for a
+// direction w uniform in solid angle over the polygon, s_t its fan triangle's winding sign; 0 when
+// x sees nothing of it. The caller multiplies by L(w) (world_direction = w). The shading frame of
+// the sampler has z towards the polygon's plane, so that the whole polygon is above its horizon
+// (a point off a plane sees a planar polygon inside that half-space) and the clip keeps it all.
+float occluded_inscattering_sample(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count, bool two_sided, vec3 x,
+                                   vec3 direction, uint random_base, int sample_index, out vec3 world_direction) {
+  vec3 newell = vec3(0.0);
+  vec3 centre = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    newell += cross(vertices[k] - x, vertices[k + 1 < count ? k + 1 : 0] - x);
+    centre += vertices[k];
+  }
+  centre /= float(max(count, 1));
+  vec3 towards_plane = shclip_normalize(newell) * (shclip_dot(newell, centre - x) < 0.0 ? -1.0 : 1.0);
+  ShclipShadingFrame frame = shclip_make_shading_frame(towards_plane, towards_plane);
+  vec3 local[SHCLIP_MAX_POLYGON_VERTICES];
+  for (int k = 0; k < count; ++k) local[k] = shclip_to_shading_frame(frame, vertices[k] - x);
+  ShclipMcPreparedLight light = shclip_mc_prepare_light(local, count, two_sided);
+  light.world_position = x;
+  light.frame = frame;
+  // Dimensions 8-10: apart from the lighting pass's (0-5) under the same seed.
+  ShclipMcLightSample light_sample = shclip_mc_sample_light(light, shclip_mc_random(random_base, sample_index, 8),
+                                                            shclip_mc_random(random_base, sample_index, 9),
+                                                            shclip_mc_random(random_base, sample_index, 10));
+  world_direction = towards_plane;
+  float weight = 0.0;
+  if (light.triangle_count > 0 && light_sample.triangle >= 0) {
+    world_direction = shclip_mc_world_direction(light, light_sample.direction);
+    weight = light_sample.winding_sign * light.total_solid_angle * truncated_phase(dot(world_direction, direction)) *
+             shclip_mc_integrand_factor(light, light_sample.direction);
+  }
+  return shclip_is_finite(weight) ? weight : 0.0;
+}
+
+// The random numbers of a pixel's source (a light, or light_count + a portal) in this frame.
+uint occluded_inscattering_random_base(int source) {
+#if defined(SHCLIP_FEATURE_PORTALS)
+  int sources = light_count + portal_count;
+#else
+  int sources = light_count;
+#endif
+  return shclip_mc_random_base(uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * sources + source)));
+}
+
+// L_e T(|x - c|) times one sample of the light's occluded residual at step `step`.
+vec3 light_occluded_inscattering(int light, vec3 x, vec3 direction, int step) {
+  vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  vec3 centre = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    vertices[k] = render_lights[light].vertices[k].xyz;
+    centre += vertices[k];
+  }
+  centre /= float(max(count, 1));
+  vec3 world_direction;
+  float weight = occluded_inscattering_sample(vertices, count, render_lights[light].two_sided != 0, x, direction,
+                                              occluded_inscattering_random_base(light), step, world_direction);
+  return render_lights[light].radiance.rgb * (exp(-medium_extinction * length(x - centre)) * weight);
+}
+#endif
 
 // [enter, exit] of the ray inside the box, limited to [0, max_distance] (enter >= exit: empty).
 vec2 ray_segment_in_region(vec3 origin, vec3 direction, float max_distance) {
@@ -146,6 +242,26 @@ vec3 portal_inscattering(int portal, vec3 x, ShclipShadingFrame frame, vec3 prod
 }
 #endif
 
+#if defined(SHCLIP_FEATURE_PORTALS) && defined(SHCLIP_FEATURE_SHADOWS)
+// T(|x - c_P|) L_env(w) times one sample of the portal's occluded residual at step `step`.
+vec3 portal_occluded_inscattering(int portal, vec3 x, vec3 direction, int step) {
+  vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
+  int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
+  vec3 centre = vec3(0.0);
+  for (int k = 0; k < count; ++k) {
+    vertices[k] = render_portals[portal].vertices[k].xyz;
+    centre += vertices[k];
+  }
+  centre /= float(max(count, 1));
+  vec3 world_direction;
+  float weight = occluded_inscattering_sample(vertices, count, false, x, direction,
+                                              occluded_inscattering_random_base(light_count + portal), step,
+                                              world_direction);
+  return environment_radiance(render_portals[portal].environment, world_direction) *
+         (exp(-medium_extinction * length(x - centre)) * weight);
+}
+#endif
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 position_and_kind = texelFetch(gbuffer_position_and_kind, pixel, 0);
@@ -161,12 +277,18 @@ void main() {
   float length_inside = max(0.0, segment.y - segment.x);
   float step_length = length_inside / float(medium_march_steps);
   vec3 scattered = vec3(0.0);
+  vec3 occluded = vec3(0.0);  // this frame's estimate of the occluded residual (shadows)
   for (int i = 0; i < medium_march_steps; ++i) {
     float s = (float(i) + 0.5) * step_length;
     vec3 x = camera_position + (segment.x + s) * direction;
     vec3 at_step = vec3(0.0);
     for (int light = 0; light < light_count; ++light) at_step += light_inscattering(light, x, direction);
     scattered += exp(-medium_extinction * s) * step_length * at_step;
+#if defined(SHCLIP_FEATURE_SHADOWS)
+    vec3 occluded_at_step = vec3(0.0);
+    for (int light = 0; light < light_count; ++light) occluded_at_step += light_occluded_inscattering(light, x, direction, i);
+    occluded += exp(-medium_extinction * s) * step_length * occluded_at_step;
+#endif
   }
 #if defined(SHCLIP_FEATURE_PORTALS)
   // The eye ray's frame (z = d; the tangent from the world axis least aligned with d).
@@ -178,8 +300,22 @@ void main() {
       float s = (float(i) + 0.5) * step_length;
       vec3 x = camera_position + (segment.x + s) * direction;
       scattered += (exp(-medium_extinction * s) * step_length) * portal_inscattering(portal, x, frame, product);
+#if defined(SHCLIP_FEATURE_SHADOWS)
+      occluded += (exp(-medium_extinction * s) * step_length) * portal_occluded_inscattering(portal, x, direction, i);
+#endif
     }
   }
 #endif
+#if defined(SHCLIP_FEATURE_SHADOWS)
+  // The residual's running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1).
+  vec3 residual = medium_scattering * occluded;
+  if (mc_frame_index > 0) {
+    vec3 previous = texelFetch(residual_previous_mean, pixel, 0).rgb;
+    residual = previous + (residual - previous) / float(mc_frame_index + 1);
+  }
+  residual_mean = vec4(residual, 1.0);
+  color = vec4(exp(-medium_extinction * length_inside) * lit + medium_scattering * scattered + residual, 1.0);
+#else
   color = vec4(exp(-medium_extinction * length_inside) * lit + medium_scattering * scattered, 1.0);
+#endif
 }

@@ -135,17 +135,19 @@ def scene_features(renderer, scene):
 
 
 def split_scenes(renderer, scenes):
-    """(plain scenes for the method sweep, [(scene, effect)] for this section). A scene whose
-    features cannot be read stays in the sweep (which reports its failure)."""
+    """(plain scenes for the method sweep, [(scene, effect)] for this section). A scene with an
+    effect of EFFECTS leaves the sweep; a scene with shadows is timed with them on and off too,
+    whether or not it stays in the sweep (the combined scene: shadows in a medium and through a
+    portal). A scene whose features cannot be read stays in the sweep (which reports its
+    failure)."""
     plain, effects = [], []
     for scene in scenes:
         features = scene_features(renderer, scene) or []
         present = [name for name in EFFECTS if name in features]
-        if present:
-            effects += [(scene, name) for name in present]
-        else:
+        effects += [(scene, name) for name in present]
+        if not present:
             plain.append(scene)
-            effects += [(scene, name) for name in sorted(OPTION_EFFECTS) if name in features]
+        effects += [(scene, name) for name in sorted(OPTION_EFFECTS) if name in features]
     return plain, effects
 
 

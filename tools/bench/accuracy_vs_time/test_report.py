@@ -435,6 +435,13 @@ class Effects(unittest.TestCase):
             sweep, scene_effects = measure_effects.split_scenes(binary, [plain, fog])
             self.assertEqual(sweep, [plain])
             self.assertEqual(scene_effects, [(fog, "medium")])
+            # A scene with an effect and shadows gets a shadows row too (on against off).
+            foggy_room = os.path.join(work, "foggy_room.gltf")
+            with open(foggy_room, "w", encoding="utf-8") as f:
+                json.dump(dict(FAKE_SCENE, occluder=True, extensionsUsed=["SHCLIP_polygon_light", "SHCLIP_medium"],
+                               extensions={"SHCLIP_medium": {"extinction": 0.1}}), f)
+            self.assertEqual(measure_effects.split_scenes(binary, [foggy_room]),
+                             ([], [(foggy_room, "medium"), (foggy_room, "shadows")]))
             effects = measure_effects.measure(binary, scene_effects, work)
             self.assertTrue(effects["measured"], effects["reason"])
             row = effects["rows"][0]
