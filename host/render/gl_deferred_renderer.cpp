@@ -82,20 +82,24 @@ unsigned static_storage_buffer(const gpu::GlFunctions& gl, std::vector<std::int3
 
 int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
                                   int portal_count, int portal_order, bool zhf_projection, int shadow_ray_steps,
-                                  int environment_order) {
+                                  int environment_order, bool monte_carlo) {
   if (!cpu_driver || light_count + portal_count <= 0) return std::max(1, requested);
   // Half of the CPU drivers' 65535 loop iterations (gpu::cpu_driver_loop_budget with one integration).
   const long long budget = gpu::cpu_driver_loop_budget(1);
-  const long long per_step =
-      static_cast<long long>(light_count) * (max_vertices * (order + 10) + 2 * order + 32) +
-      static_cast<long long>(portal_count) *
-          ((zhf_projection ? (2 * portal_order - 1) * (max_vertices * (portal_order + 6) + portal_order + 4)
-                           : max_vertices * (portal_order + 10)) +
-           portal_order * portal_order + 32) +
-      (shadow_ray_steps > 0
-           ? static_cast<long long>(light_count + portal_count) * (shadow_ray_steps + 8 * max_vertices + order + 16) +
-                 static_cast<long long>(portal_count) * environment_order * (2 * environment_order - 1)
-           : 0LL);
+  const long long sh_terms =
+      monte_carlo ? 0LL
+                  : static_cast<long long>(light_count) * (max_vertices * (order + 10) + 2 * order + 32) +
+                        static_cast<long long>(portal_count) *
+                            ((zhf_projection ? (2 * portal_order - 1) * (max_vertices * (portal_order + 6) + portal_order + 4)
+                                             : max_vertices * (portal_order + 10)) +
+                             portal_order * portal_order + 32);
+  const long long sampled_part =
+      shadow_ray_steps > 0 || monte_carlo
+          ? static_cast<long long>(light_count + portal_count) *
+                    (shadow_ray_steps + 8 * max_vertices + (monte_carlo ? 0 : order) + 16) +
+                static_cast<long long>(portal_count) * environment_order * (2 * environment_order - 1)
+          : 0LL;
+  const long long per_step = sh_terms + sampled_part;
   return static_cast<int>(std::max(1LL, std::min<long long>(requested, budget / per_step)));
 }
 
@@ -303,8 +307,8 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   if (plan_.features.has(SceneFeature::medium)) {
     make_target(medium_texture_, GL_RGBA32F, GL_RGBA);
     medium_region_ = medium_region(scene);
-    if (plan_.features.has(SceneFeature::shadows))
-      for (unsigned& texture : medium_residual_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
+    // The march's sampled part (shadows, mc): its running mean.
+    for (unsigned& texture : medium_residual_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
   }
 #endif
   gl.BindTexture(GL_TEXTURE_2D, 0);
@@ -462,7 +466,7 @@ unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, 
                              std::to_string(order) + "): " + error);
   compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ray_march_programs_.emplace(key, program);
-  if (environment_order_ > 0 && !portal_phase_product_buffers_.count(order)) {
+  if (environment_order_ > 0 && method != ShadingMethod::mc && !portal_phase_product_buffers_.count(order)) {
     // H(k, j) = sum_(l < order) c_l G(l(l+1), k, j), k < (order + M - 1)^2 (the portal's basis
     // integrals), j < M^2 (the environment): ray_march.frag's std430 PortalPhaseProduct (int, int,
     // float, int). c_l: the phase lobe's SH coefficients (shclip/zonal_lobes.h), in double.
@@ -485,12 +489,12 @@ unsigned GlDeferredRenderer::ray_march_program(ShadingMethod method, int order, 
   return program;
 }
 
-void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps, bool shadowed, int monte_carlo_frame) {
+void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps, bool sampled, int monte_carlo_frame) {
   const gpu::GlFunctions& gl = context_->gl();
   const HomogeneousMedium& medium = *scene_.medium;
   gl.BindFramebuffer(GL_FRAMEBUFFER, medium_framebuffer_);
-  if (shadowed) {
-    // The residual's running mean (ray_march.frag, location 1): last frame's target becomes the
+  if (sampled) {
+    // The sampled part's running mean (ray_march.frag, location 1): last frame's target becomes the
     // history this frame reads (frame 0 ignores it).
     std::swap(medium_residual_textures_[0], medium_residual_textures_[1]);
     gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, medium_residual_textures_[0], 0);
@@ -531,30 +535,39 @@ void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps, 
     weights[static_cast<std::size_t>(l)] = static_cast<float>(
         coefficients[static_cast<std::size_t>(l)] * std::sqrt((2.0 * l + 1.0) / (4.0 * 3.14159265358979323846)));
   gl.Uniform1fv(location("phase_weights"), static_cast<GLsizei>(weights.size()), weights.data());
+  // mc: the phase function itself (zonal_lobes.glsl's lobe kinds; locations -1 in the sh variants).
+  const LobeShape<double> phase = phase_lobe_shape(medium);
+  gl.Uniform1i(location("phase_lobe_kind"), phase.kind == LobeKind::schlick ? 3 : 2);
+  gl.Uniform1f(location("phase_asymmetry"), static_cast<float>(phase.asymmetry));
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, gbuffer_textures_[0]);
   gl.ActiveTexture(GL_TEXTURE7);
   gl.BindTexture(GL_TEXTURE_2D, radiance_texture_);
-  if (shadowed) {
+  if (sampled) {
     gl.ActiveTexture(GL_TEXTURE8);
     gl.BindTexture(GL_TEXTURE_2D, medium_residual_textures_[1]);
-    // The occluders' BVH and the shadow rays (shaders/lighting_shadows.glsl), the random numbers'
-    // frame (as the lighting pass's).
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, shadow_bvh_buffers_[0]);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, shadow_bvh_buffers_[1]);
-    gl.Uniform1i(location("shclip_bvh_node_count"), shadow_bvh_node_count_);
-    gl.Uniform1f(location("visibility_epsilon"), shadow_ray_epsilon_);
-    gl.Uniform1i(location("visibility_max_steps"), medium_shadow_ray_max_steps(gpu::is_cpu_driver(context_->description())));
+    // The random numbers' frame (as the lighting pass's) and, with shadows, the occluders' BVH and
+    // the shadow rays (shaders/lighting_shadows.glsl).
     gl.Uniform1i(location("mc_frame_index"), monte_carlo_frame);
     gl.Uniform1i(location("mc_first_frame"), monte_carlo_first_frame_);
+    if (shadow_bvh_buffers_[0]) {
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, shadow_bvh_buffers_[0]);
+      gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, shadow_bvh_buffers_[1]);
+      gl.Uniform1i(location("shclip_bvh_node_count"), shadow_bvh_node_count_);
+      gl.Uniform1f(location("visibility_epsilon"), shadow_ray_epsilon_);
+      gl.Uniform1i(location("visibility_max_steps"),
+                   medium_shadow_ray_max_steps(gpu::is_cpu_driver(context_->description())));
+    }
   }
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer_);
-  if (const auto found = portal_phase_product_buffers_.find(order); found != portal_phase_product_buffers_.end()) {
+  if (portal_buffer_) {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, portal_buffer_);
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, environment_weight_buffer_);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
     gl.Uniform1i(location("portal_count"), static_cast<GLint>(scene_.portals.size()));
+  }
+  if (const auto found = portal_phase_product_buffers_.find(order); found != portal_phase_product_buffers_.end()) {
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
     gl.Uniform1i(location("portal_phase_product_count"), found->second.second);
   }
   gl.BindVertexArray(empty_vertex_array_);
@@ -743,10 +756,10 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
                                         "renderer's ") + shading_method_name(method) +
                             " method (portals are drawn by sh, sh-legendre and mc)");
   const bool medium = plan_.features.has(SceneFeature::medium);
-  if (medium && !shading_method_uses_order(method))
+  if (medium && !shading_method_uses_order(method) && method != ShadingMethod::mc)
     throw NotImplementedYet(std::string("the scene calls for medium: not implemented yet in the OpenGL deferred "
                                         "renderer's ") + shading_method_name(method) +
-                            " method (a medium is drawn by sh and sh-legendre)");
+                            " method (a medium is drawn by sh, sh-legendre and mc)");
   if (draws_shadows(method))
     shadow_ray_max_steps_ = shadow_ray_max_steps(static_cast<int>(scene_.lights.size() + scene_.portals.size()),
                                                  monte_carlo_samples_per_frame_, gpu::is_cpu_driver(context_->description()));
@@ -760,7 +773,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
   const unsigned program = lighting_program(method, order, result.compile_seconds);
 #if SHCLIP_RENDER_EFFECTS
   unsigned march_program = 0;
-  int march_steps = 0;
+  int march_steps = 0, march_order = 0;
   if (medium) {
     int max_vertices = 3;
     for (const PolygonLight& light : scene_.lights)
@@ -768,14 +781,15 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     for (const PolygonPortal& portal : scene_.portals)
       max_vertices = std::max(max_vertices, static_cast<int>(portal.vertices.size()));
     const bool cpu_driver = gpu::is_cpu_driver(context_->description());
+    march_order = shading_method_uses_order(method) ? order : 1;  // mc: the phase function itself
     march_steps = medium_march_steps_for_driver(
-        medium_march_steps_, static_cast<int>(scene_.lights.size()), max_vertices, order, cpu_driver,
-        environment_order_ > 0 ? static_cast<int>(scene_.portals.size()) : 0, order + environment_order_ - 1,
+        medium_march_steps_, static_cast<int>(scene_.lights.size()), max_vertices, march_order, cpu_driver,
+        environment_order_ > 0 ? static_cast<int>(scene_.portals.size()) : 0, march_order + environment_order_ - 1,
         method == ShadingMethod::sh, draws_shadows(method) ? medium_shadow_ray_max_steps(cpu_driver) : 0,
-        environment_order_);
+        environment_order_, method == ShadingMethod::mc);
     last_medium_march_steps_ = march_steps;
-    new_variant = new_variant || !ray_march_programs_.count({method, order, march_steps});
-    march_program = ray_march_program(method, order, march_steps, result.compile_seconds);
+    new_variant = new_variant || !ray_march_programs_.count({method, march_order, march_steps});
+    march_program = ray_march_program(method, march_order, march_steps, result.compile_seconds);
   }
 #endif
   if (new_variant) {  // untimed: a driver may finish compiling at the first draw
@@ -783,7 +797,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     draw_gbuffer();
     draw_lighting(program);
 #if SHCLIP_RENDER_EFFECTS
-    if (medium) draw_ray_march(march_program, order, march_steps, progressive);
+    if (medium) draw_ray_march(march_program, march_order, march_steps, progressive);
 #endif
     gl.Finish();
     result.compile_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -803,7 +817,7 @@ GlRenderResult GlDeferredRenderer::render(ShadingMethod method, int order, int f
     draw_lighting(program, frame);
     gl.EndQuery(GL_TIME_ELAPSED);
 #if SHCLIP_RENDER_EFFECTS
-    if (medium) draw_ray_march(march_program, order, march_steps, progressive, frame);
+    if (medium) draw_ray_march(march_program, march_order, march_steps, progressive, frame);
 #endif
     gl.QueryCounter(queries_[1], GL_TIMESTAMP);
     gl.Finish();

@@ -20,7 +20,7 @@
 // scene's feature #defines from its render plan: lighting_shader_variant.h), compiled on first use
 // and cached; `sh` and `sh-legendre` are compiled with SHCLIP_MAX_ORDER = order exactly.
 // A scene with a medium (host/scene: SHCLIP_medium) adds
-//   3. a ray-march pass (shaders/ray_march.frag, sh and sh-legendre only): per pixel, the lighting
+//   3. a ray-march pass (shaders/ray_march.frag; mc samples the in-scattering): per pixel, the lighting
 //      pass's radiance attenuated along the eye ray's part in the medium's region plus the single
 //      scattering of the lights along it, by a midpoint rule of medium_march_steps() steps, the
 //      phase lobe integrated over each light's polygon at the render's SH order; the lighting
@@ -67,10 +67,12 @@ inline constexpr int kDefaultMediumMarchSteps = 64;
 // With shadows (shadow_ray_steps > 0, the march's bound on a shadow ray's nodes) each step adds
 // per source (light or portal) one residual sample, (light_count + portal_count) x
 // (shadow_ray_steps + 8 max_vertices + order + 16), and per portal its environment's radiance
-// along the sample, portal_count x M (2M - 1) for the environment's order M.
+// along the sample, portal_count x M (2M - 1) for the environment's order M. mc (monte_carlo)
+// has no SH terms and samples every step: the per-source term without the order, shadow_ray_steps
+// 0 when unshadowed.
 int medium_march_steps_for_driver(int requested, int light_count, int max_vertices, int order, bool cpu_driver,
                                   int portal_count = 0, int portal_order = 0, bool zhf_projection = false,
-                                  int shadow_ray_steps = 0, int environment_order = 0);
+                                  int shadow_ray_steps = 0, int environment_order = 0, bool monte_carlo = false);
 
 struct GlDeferredRendererOptions {
   std::string brdf_sh_table_path;  // assets/brdf_sh/ggx_sh_table.bin (empty: the built-in path)
@@ -150,7 +152,8 @@ class GlDeferredRenderer {
   // sample times the profile); ltc and arvo throw NotImplementedYet for it. So is a scene with
   // portals (the environment projected to the options' environment_order M once, when the renderer
   // is made; mc's samples carry that projection's radiance, so mc converges to the same integral
-  // as the sh methods' portal term). A scene with a medium is drawn by sh and sh-legendre only.
+  // as the sh methods' portal term). A scene with a medium is drawn by sh, sh-legendre and mc
+  // (its ray march samples the in-scattering with the exact phase function).
   // With shadows (draws_shadows) the surfaces' terms are shadowed, in a medium too (attenuated
   // like the unshadowed ones); the ray-march pass's in-scattering stays unshadowed.
   GlRenderResult render(ShadingMethod method, int order, int frames = 1);
@@ -190,9 +193,9 @@ class GlDeferredRenderer {
   // monte_carlo_frame: the mc frame index (the other methods ignore it).
   void draw_lighting(unsigned program, int monte_carlo_frame = 0);
   unsigned ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds);
-  // shadowed: the variant with the occluded residual; monte_carlo_frame: the progressive frame
-  // index (the residual's running mean).
-  void draw_ray_march(unsigned program, int order, int steps, bool shadowed, int monte_carlo_frame = 0);
+  // sampled: the variant with a sampled part (the occluded residual with shadows, mc's
+  // in-scattering); monte_carlo_frame: the progressive frame index (its running mean).
+  void draw_ray_march(unsigned program, int order, int steps, bool sampled, int monte_carlo_frame = 0);
   RgbImage read_radiance();
 
   std::unique_ptr<gpu::GlContext> context_;
@@ -214,7 +217,7 @@ class GlDeferredRenderer {
   std::map<std::pair<ShadingMethod, int>, unsigned> lighting_programs_;
   // The medium (plan_ has medium): the ray-march target and its programs per (method, order, steps).
   unsigned medium_framebuffer_ = 0, medium_texture_ = 0;
-  // With shadows: the march's residual mean, [0] this frame's target, [1] the previous frames'.
+  // The march's sampled part's mean (shadows, mc), [0] this frame's target, [1] the previous frames'.
   unsigned medium_residual_textures_[2] = {0, 0};
   std::map<std::tuple<ShadingMethod, int, int>, unsigned> ray_march_programs_;
   int medium_march_steps_ = kDefaultMediumMarchSteps, last_medium_march_steps_ = 0;

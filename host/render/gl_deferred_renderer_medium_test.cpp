@@ -1,12 +1,13 @@
 // A homogeneous medium on the OpenGL deferred renderer (the ray-march pass, shaders/ray_march.frag)
 // against the CPU reference (host/reference/medium_scattering.h): assets/scenes/fog_quad.gltf, a quad
-// light over a floor in Henyey-Greenstein fog (g = 0.5), at 64 x 36. Without an OpenGL context
-// every GL test FAILS with the EGL error.
+// light over a floor in Henyey-Greenstein fog (g = 0.5), at 64 x 36 (mc at 48 x 27). Without an
+// OpenGL context every GL test FAILS with the EGL error.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -106,12 +107,63 @@ TEST(GlDeferredRendererMedium, TheFogSceneMatchesTheReferenceAndVanishingExtinct
     ASSERT_NEAR(thin.values[i], without.values[i], 1e-6 * std::fabs(without.values[i]) + 1e-7 * largest) << i;
 }
 
+// mc in the medium: the lighting pass's estimator attenuated from the light's centre, the march's
+// in-scattering sampled per step with the exact phase function (ray_march.frag). Over 16
+// independent replicates (8 frames of 1 sample each, 48 x 27) the mean converges to the CPU
+// reference (the exact phase, Gauss-Legendre in distance): per pixel z = (mean - reference) / se,
+// mean z^2 near 1.15 (15 degrees of freedom). The midpoint march's bias at 64 steps (below 1e-3
+// relative on this scene, "The medium" in host/render/README.md) is far below the noise. Without
+// the march's in-scattering the background would be black: asserted far off.
+TEST(GlDeferredRendererMedium, MonteCarloConvergesToTheReference) {
+  const Scene scene = load_test_scene("fog_quad.gltf");
+  constexpr int kSmallWidth = 48, kSmallHeight = 27, kReplicates = 16, kFrames = 8;
+  GlDeferredRenderer renderer(scene, kSmallWidth, kSmallHeight);
+  const GpuGBuffer gpu = renderer.render_gbuffer();
+  const ReferenceRender reference = render_reference(scene, kSmallWidth, kSmallHeight);
+  const std::size_t pixels = static_cast<std::size_t>(kSmallWidth) * kSmallHeight;
+  std::vector<double> sum(pixels, 0.0), squares(pixels, 0.0);
+  for (int r = 0; r < kReplicates; ++r) {
+    renderer.set_monte_carlo_first_frame(r * kFrames);
+    const RgbImage image = renderer.render(ShadingMethod::mc, 0, kFrames).radiance;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      sum[p] += image.values[3 * p];
+      squares[p] += image.values[3 * p] * image.values[3 * p];
+    }
+  }
+  const int steps = renderer.last_medium_march_steps();
+  double z_squared[2] = {0, 0}, z_squared_unlit = 0;
+  int counted[2] = {0, 0};
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const int kind = static_cast<int>(gpu.kind[p]);
+    if (kind == 2 || static_cast<int>(reference.pixel_kind[p]) != kind) continue;  // (emitters: exact)
+    const double mean = sum[p] / kReplicates;
+    const double variance = std::max(0.0, (squares[p] - kReplicates * mean * mean) / (kReplicates - 1)) / kReplicates;
+    if (!(variance > 0.0)) continue;
+    const double difference = mean - reference.radiance.values[3 * p];
+    z_squared[kind] += difference * difference / variance;
+    ++counted[kind];
+    if (kind == 0) z_squared_unlit += mean * mean / variance;
+  }
+  std::printf("fog_quad %d x %d, mc in the medium (%d march steps), %d replicates of %d frames: mean z^2 against the "
+              "reference %.3f on %d background pixels (in-scattering only), %.3f on %d surface pixels; against a "
+              "black background %.1f\n",
+              kSmallWidth, kSmallHeight, steps, kReplicates, kFrames, z_squared[0] / std::max(counted[0], 1), counted[0],
+              z_squared[1] / std::max(counted[1], 1), counted[1], z_squared_unlit / std::max(counted[0], 1));
+  EXPECT_EQ(steps, kDefaultMediumMarchSteps);
+  for (int kind : {0, 1}) {
+    EXPECT_GT(counted[kind], 300) << kind;
+    EXPECT_GT(z_squared[kind] / counted[kind], 0.7) << kind;
+    EXPECT_LT(z_squared[kind] / counted[kind], 1.6) << kind;
+  }
+  EXPECT_GT(z_squared_unlit / counted[0], 10.0);
+}
+
 TEST(GlDeferredRendererMedium, OtherMethodsRejectAMediumAsNotImplementedYet) {
   std::string error;
   const std::unique_ptr<GlDeferredRenderer> renderer =
       make_test_renderer<GlDeferredRenderer>(load_test_scene("fog_quad.gltf"), error);
   ASSERT_NE(renderer, nullptr) << error;
-  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo, ShadingMethod::mc}) {
+  for (const ShadingMethod method : {ShadingMethod::ltc, ShadingMethod::arvo}) {
     try {
       renderer->render(method, 2, 1);
       ADD_FAILURE() << shading_method_name(method) << " rendered a medium";

@@ -28,6 +28,8 @@
 //      triangles, p_N the phase lobe's order-N truncation and L the light's radiance or the
 //      environment's order-3 projection: mean z^2 near 1, and far from 1 against R_vol = 0
 //      (in-scattering left unshadowed).
+// - The combined scene as it is, shadowed: the control variates against mc run long (shadowed
+//   against unshadowed mc), the reference of shadows and media (the last test).
 //
 // Without an OpenGL context every test FAILS with the EGL error.
 #include <algorithm>
@@ -377,6 +379,71 @@ TEST(GlDeferredRendererPortalShadows, ShadowsOfALightInAMedium) {
   source.two_sided = fog.lights[0].two_sided;
   source.red_radiance = fog.lights[0].radiance.r;
   check_shadows_in_a_medium(fog, source, "portal_fog_room, portal removed");
+}
+
+// The combined scene as it is (the quad light and the portal, the sphere, the fog), shadowed,
+// against mc run long, the Monte Carlo reference of shadows and media: D_cv = mean(cv) - sh (the
+// control variates on the surfaces and in the fog, sh-legendre) and D_mc = mean(shadowed mc) -
+// mean(unshadowed mc) over independent replicates have the same expectation, minus the occluded
+// part at the same march nodes (24 steps for every render, below each variant's cap), up to the
+// phase lobe's order-4 truncation of the occluded in-scattering (the residual integrates p_N, mc
+// the phase function itself). z = (D_cv - D_mc) / sqrt(se_cv^2 + se_mc^2 + se_mc,unshadowed^2).
+TEST(GlDeferredRendererPortalShadows, TheCombinedSceneAgreesWithShadowedMonteCarlo) {
+  const Scene scene = load_test_scene("portal_fog_room.gltf");
+  ShadowTestSettings settings = portal_settings();
+  settings.width = 32;
+  settings.height = 18;
+  ShadowTestRenderers renderers(scene, settings);
+  ASSERT_TRUE(renderers.error.empty()) << "no OpenGL deferred renderer: " << renderers.error;
+  constexpr int kSteps = 24, kReplicates = 12, kFrames = 12;
+  for (GlDeferredRenderer* renderer : {renderers.shadowed.get(), renderers.plain.get()})
+    renderer->set_medium_march_steps(kSteps);
+  const GpuGBuffer gbuffer = renderers.plain->render_gbuffer();
+  const RgbImage sh = renderers.plain->render(ShadingMethod::sh_legendre, kOrder, 1).radiance;
+  EXPECT_EQ(renderers.plain->last_medium_march_steps(), kSteps);
+  const ShadowTestReplicates cv = render_shadow_test_replicates(*renderers.shadowed, ShadingMethod::sh_legendre,
+                                                                settings, kReplicates, kFrames, 1, 0);
+  EXPECT_EQ(renderers.shadowed->last_medium_march_steps(), kSteps);
+  const ShadowTestReplicates mc =
+      render_shadow_test_replicates(*renderers.shadowed, ShadingMethod::mc, settings, kReplicates, kFrames, 1, 1 << 20);
+  EXPECT_EQ(renderers.shadowed->last_medium_march_steps(), kSteps);
+  const ShadowTestReplicates mc_unshadowed =
+      render_shadow_test_replicates(*renderers.plain, ShadingMethod::mc, settings, kReplicates, kFrames, 1, 1 << 21);
+  EXPECT_EQ(renderers.plain->last_medium_march_steps(), kSteps);
+  double z_squared = 0, z_squared_unshadowed = 0, total_cv = 0, total_mc = 0, total_variance = 0;
+  int pixels[3] = {0, 0, 0};  // per kind: background, surface, emitter
+  for (std::size_t p = 0; p < settings.pixels(); ++p) {
+    const int kind = static_cast<int>(gbuffer.kind[p]);
+    const double variance = cv.standard_error[p] * cv.standard_error[p] + mc.standard_error[p] * mc.standard_error[p] +
+                            mc_unshadowed.standard_error[p] * mc_unshadowed.standard_error[p];
+    if (kind == 2 || !(variance > 0.0)) continue;
+    const double d_cv = cv.mean[p] - sh.values[3 * p];
+    const double d_mc = mc.mean[p] - mc_unshadowed.mean[p];
+    ++pixels[kind];
+    z_squared += (d_cv - d_mc) * (d_cv - d_mc) / variance;
+    z_squared_unshadowed += d_mc * d_mc / variance;
+    total_cv += d_cv;
+    total_mc += d_mc;
+    total_variance += variance;
+  }
+  const int counted = pixels[0] + pixels[1];
+  const double total_z = (total_cv - total_mc) / std::sqrt(total_variance);
+  const double total_z_unshadowed = total_mc / std::sqrt(total_variance);
+  std::printf("portal_fog_room %d x %d shadowed, %d march steps, %d replicates of %d frames: %d background and %d "
+              "surface pixels; mean z^2 of (D_cv - D_mc) %.3f, totals D_cv %.4g and D_mc %.4g (z %.2f); against 0 "
+              "(shadows ignored): mean z^2 %.2f, total z %.1f\n",
+              settings.width, settings.height, kSteps, kReplicates, kFrames, pixels[0], pixels[1],
+              z_squared / std::max(counted, 1), total_cv, total_mc, total_z, z_squared_unshadowed / std::max(counted, 1),
+              total_z_unshadowed);
+  EXPECT_GT(pixels[0], 50);
+  EXPECT_GT(pixels[1], 150);
+  EXPECT_GT(z_squared / counted, 0.7);
+  EXPECT_LT(z_squared / counted, 1.6);
+  EXPECT_LT(std::abs(total_z), 4.0);
+  EXPECT_LT(total_cv, 0.0);
+  // The shadows are there: control variates without them would be off in total by more than 5
+  // standard errors (per pixel mc's noise, the whole in-scattering sampled, hides most of them).
+  EXPECT_LT(total_z_unshadowed, -5.0);
 }
 
 }  // namespace

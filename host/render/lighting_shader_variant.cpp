@@ -59,6 +59,7 @@ std::string ray_march_shader_source(ShadingMethod method, int order, const std::
                                     int environment_order, bool shadows) {
   const std::string integrator =
       method == ShadingMethod::sh ? "#define SHCLIP_INTEGRATOR_ZHF\n" : "#define SHCLIP_INTEGRATOR_LEGENDRE\n";
+  if (method == ShadingMethod::mc) order = 1;  // no SH phase lobe (the phase function itself)
   const std::string portals = environment_order > 0 ? "#define SHCLIP_FEATURE_PORTALS\n#define SHCLIP_EMISSION_ORDER " +
                                                           std::to_string(environment_order) + "\n"
                                                     : std::string();
@@ -66,7 +67,9 @@ std::string ray_march_shader_source(ShadingMethod method, int order, const std::
   return gpu::insert_after_version(gpu::kRenderRayMarchFragmentSource,
                                    "#define SHCLIP_PHASE_ORDER " + std::to_string(order) + "\n#define SHCLIP_MAX_ORDER " +
                                        std::to_string(max_order) + "\n" + portals + integrator +
-                                       (shadows ? "#define SHCLIP_FEATURE_SHADOWS\n" : "") + driver_defines);
+                                       (shadows ? "#define SHCLIP_FEATURE_SHADOWS\n" : "") +
+                                       (method == ShadingMethod::mc ? "#define SHCLIP_RENDER_METHOD_MC\n" : "") +
+                                       driver_defines);
 }
 
 }  // namespace shclip::host

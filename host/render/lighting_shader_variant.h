@@ -32,7 +32,8 @@ std::string lighting_shader_source(ShadingMethod method, int order, const std::s
 
 // The ray-march pass's fragment shader (shaders/ray_march.frag, a scene with a medium) for an SH
 // method: the phase lobe integrated at `order` (SHCLIP_PHASE_ORDER), with sh's integrator (ZHF) or
-// sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget). environment_order
+// sh-legendre's (Legendre), then driver_defines (a CPU driver's loop budget); for mc
+// (SHCLIP_RENDER_METHOD_MC, order ignored) the in-scattering sampled with the exact phase function. environment_order
 // M > 0: a scene with portals (SHCLIP_FEATURE_PORTALS, SHCLIP_EMISSION_ORDER M, the portals
 // projected at SHCLIP_MAX_ORDER = order + M - 1); 0: none (SHCLIP_MAX_ORDER = order). shadows:
 // SHCLIP_FEATURE_SHADOWS, the in-scattering's occluded residual (control variates, ray_march.frag).

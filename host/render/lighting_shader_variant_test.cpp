@@ -195,7 +195,7 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
   ASSERT_EQ(march_preprocessed.exit_code, 0) << march_preprocessed.output;
   EXPECT_TRUE(contains(march_preprocessed.output, "shclip_single_lobe_zonal_integrals(polygon, direction"));
   EXPECT_FALSE(contains(march_preprocessed.output, "portal_inscattering"));
-  EXPECT_FALSE(contains(march_preprocessed.output, "occluded_inscattering"));
+  EXPECT_FALSE(contains(march_preprocessed.output, "sampled_inscattering"));
   EXPECT_FALSE(contains(march_preprocessed.output, "shclip_trace_visibility"));
   // Shadows in the medium: the march's occluded residual per step (lights, and portals with them)
   // and its running mean.
@@ -204,12 +204,23 @@ TEST(LightingShaderVariant, APlanWithTheEffectsCompilesTheirCode) {
     const Preprocessed shadowed_march =
         preprocess(ray_march_shader_source(ShadingMethod::sh_legendre, 4, "", environment_order, true));
     ASSERT_EQ(shadowed_march.exit_code, 0) << shadowed_march.output;
-    EXPECT_TRUE(contains(shadowed_march.output, "light_occluded_inscattering(light, x, direction, i)"));
+    EXPECT_TRUE(contains(shadowed_march.output, "light_sampled_inscattering(light, x, direction, i)"));
     EXPECT_TRUE(contains(shadowed_march.output, "shclip_trace_visibility(origin, direction"));
     EXPECT_TRUE(contains(shadowed_march.output, "return visibility - 1.0;"));
     EXPECT_TRUE(contains(shadowed_march.output, "texelFetch(residual_previous_mean, pixel, 0)"));
-    EXPECT_EQ(contains(shadowed_march.output, "portal_occluded_inscattering(portal, x, direction, i)"),
+    EXPECT_EQ(contains(shadowed_march.output, "portal_sampled_inscattering(portal, x, direction, i)"),
               environment_order > 0);
+  }
+  // mc's march: the in-scattering sampled with the exact phase function, no SH term in the loop.
+  for (const bool shadowed : {false, true}) {
+    SCOPED_TRACE(shadowed);
+    const Preprocessed mc_march = preprocess(ray_march_shader_source(ShadingMethod::mc, 0, "", 3, shadowed));
+    ASSERT_EQ(mc_march.exit_code, 0) << mc_march.output;
+    EXPECT_TRUE(contains(mc_march.output, "shclip_evaluate_lobe_profile(ShclipLobeShape(phase_lobe_kind"));
+    EXPECT_TRUE(contains(mc_march.output, "sampled_at_step += light_sampled_inscattering(light, x, direction, i)"));
+    EXPECT_FALSE(contains(mc_march.output, "at_step += light_inscattering(light, x, direction)"));
+    EXPECT_FALSE(contains(mc_march.output, "portal_inscattering(portal, x, frame, product)"));
+    EXPECT_EQ(contains(mc_march.output, "shclip_trace_visibility(origin, direction"), shadowed);
   }
   // Portals in the medium: the march's portal term (the polygon at order 5 + 3 - 1), and the
   // lighting pass's portal term attenuated from the portal's centre (sh methods).

@@ -348,7 +348,7 @@ TEST_F(RenderTool, ShadowedMethodsPrintNoUnshadowedWarning) {
 
 // The fog scene (a medium, issue 7 step C): its features, an sh-legendre render and the reference
 // from the command line, close to each other (the GL renderer's error against the reference is
-// gl_deferred_renderer_medium_test's); ltc, arvo, mc and the Vulkan backend reject it.
+// gl_deferred_renderer_medium_test's, mc's too); ltc, arvo and the Vulkan backend reject it.
 TEST_F(RenderTool, RendersTheFogScene) {
   const std::string fog = std::string(SHCLIP_SCENES_DIRECTORY) + "/fog_quad.gltf";
   const ToolRun features = run("--features '" + fog + "'");
@@ -369,7 +369,7 @@ TEST_F(RenderTool, RendersTheFogScene) {
   for (int x = 0; x < 32; ++x) lit_background += image.at(x, 0, 0) > 0.0f;  // the top row sees only fog
   EXPECT_LT(std::sqrt(squared / exact_squared), 0.02);
   EXPECT_EQ(lit_background, 32);
-  for (const char* method : {"ltc", "arvo", "mc"}) {
+  for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected = run("'" + fog + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
     EXPECT_EQ(rejected.exit_code, 1) << method;
     EXPECT_NE(rejected.err.find("the scene calls for medium: not implemented yet"), std::string::npos)
@@ -412,9 +412,9 @@ TEST_F(RenderTool, OrderAutoPicksAnOrderPerMaterialFromTheErrorBudget) {
 }
 
 // The combined scene (issue 7: a portal window, fog and an occluder, with a quad light): its
-// features; with shadows on (the default) sh-legendre draws it shadowed (no unshadowed warning);
-// mc rejects its medium, and so do ltc, arvo and the Vulkan backend (the shadowed images' checks
-// are gl_deferred_renderer_portal_shadow_test's).
+// features; with shadows on (the default) sh-legendre and mc draw it shadowed (no unshadowed
+// warning); ltc, arvo and the Vulkan backend reject it (the shadowed images' checks are
+// gl_deferred_renderer_portal_shadow_test's).
 TEST_F(RenderTool, DrawsTheCombinedSceneWithShadowsAndRejectsItElsewhere) {
   const std::string room = std::string(SHCLIP_SCENES_DIRECTORY) + "/portal_fog_room.gltf";
   const ToolRun features = run("--features '" + room + "'");
@@ -424,9 +424,10 @@ TEST_F(RenderTool, DrawsTheCombinedSceneWithShadowsAndRejectsItElsewhere) {
   EXPECT_EQ(drawn.exit_code, 0) << drawn.err;
   EXPECT_TRUE(fs::exists(path("room.exr")));
   EXPECT_EQ(drawn.err.find("unshadowed"), std::string::npos) << drawn.err;
-  const ToolRun mc = run("'" + room + "' --size 8x4 --quiet --method mc --out '" + path("x.exr") + "'");
-  EXPECT_EQ(mc.exit_code, 1);
-  EXPECT_NE(mc.err.find("the scene calls for medium: not implemented yet"), std::string::npos) << mc.err;
+  const ToolRun mc = run("'" + room + "' --size 8x4 --frames 2 --method mc --out '" + path("room_mc.exr") + "'");
+  EXPECT_EQ(mc.exit_code, 0) << mc.err;
+  EXPECT_TRUE(fs::exists(path("room_mc.exr")));
+  EXPECT_EQ(mc.err.find("unshadowed"), std::string::npos) << mc.err;
   for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected =
         run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");

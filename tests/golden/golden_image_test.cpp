@@ -53,15 +53,17 @@ struct GoldenCase {
   int order = kShOrder;  // the sh methods'
   bool shadows = false;  // GlDeferredRendererOptions::shadows (the sh methods by control variates, mc)
   int environment_order = kDefaultEnvironmentOrder;  // GlDeferredRendererOptions::environment_order
+  int frames = kMonteCarloFrames;  // of a progressive render (mc, or shadows)
 };
 
 // Every asset scene with every method that draws it. The scenes of issue 7's effects (a medium,
 // portals, band-limited emitters: the sh methods only) with sh-legendre at the order their own
 // tests use (gl_deferred_renderer_{medium,portal,emitter}_test), so that a run of the whole suite
 // compiles those variants once (Mesa's shader cache); shadow_board also shadowed, by control
-// variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc; portal_fog_room (the
-// effects combined, unshadowed: shadows do not combine with a medium yet) as
-// gl_deferred_renderer_portal_fog_test draws it (order 4, environment order 3).
+// variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc; portal_window by mc too
+// (its samples carry the projected environment); portal_fog_room (the effects combined) as
+// gl_deferred_renderer_portal_fog_test draws it (order 4, environment order 3), unshadowed and
+// shadowed (surfaces and fog; 4 frames, as its shadowed march costs ~10 s a frame on llvmpipe).
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
   for (const char* scene : {"room_spheres", "polygon_lights", "glossy_plane", "diffuse_quad", "shadow_board"})
@@ -73,7 +75,9 @@ std::vector<GoldenCase> golden_cases() {
   cases.push_back({"fog_quad", ShadingMethod::sh_legendre, 8});
   cases.push_back({"portal_window", ShadingMethod::sh_legendre, 6});
   cases.push_back({"emitter_panel", ShadingMethod::sh_legendre, 6});
+  cases.push_back({"portal_window", ShadingMethod::mc});
   cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, false, 3});
+  cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, true, 3, 4});
   return cases;
 }
 
@@ -110,7 +114,7 @@ SceneRenderer& scene_renderer(const std::string& name, bool shadows, int environ
 
 RgbImage render(const GoldenCase& c) {
   GlDeferredRenderer& renderer = *scene_renderer(c.scene, c.shadows, c.environment_order).renderer;
-  const int frames = renderer.draws_shadows(c.method) || c.method == ShadingMethod::mc ? kMonteCarloFrames : 1;
+  const int frames = renderer.draws_shadows(c.method) || c.method == ShadingMethod::mc ? c.frames : 1;
   return renderer.render(c.method, c.order, frames).radiance;
 }
 

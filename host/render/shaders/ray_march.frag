@@ -16,7 +16,7 @@
 // in the frame F of the eye ray (z = d): e the environment's order-M SH vector in F (its lobe
 // weights rotated, portal_environment.glsl; once per pixel and portal, d being fixed along the
 // ray), u_k = sum_(i, j) H(k, j) e_j with H(k, j) = sum_(l < N) c_l G(l(l+1), k, j) (the host's
-// table, binding 6: the product of the zonal phase lobe's order-N vector and the environment,
+// table, binding 3: the product of the zonal phase lobe's order-N vector and the environment,
 // exact to order N + M - 1), and p(x) the portal's basis integrals in F at order N + M - 1
 // (per step). One-sided: nothing from behind the portal's plane.
 // Shadows (SHCLIP_FEATURE_SHADOWS; control variates, Belcour et al. 2018, Sec. 5.2, Eq. 17, applied
@@ -27,13 +27,18 @@
 // and a shadow ray against the scene's BVH (shaders/lighting_shadows.glsl). p_N is the phase lobe's
 // order-N truncation sum_l w_l P_l, the lobe the SH term integrates, and L a light's radiance or a
 // portal's environment_radiance (the projected environment), so the estimate converges to the
-// shadowed integral of what the unshadowed pass integrates. The residual is the progressive part:
-// location 1 receives its running mean over frames (mc_frame_index, residual_previous_mean: the
-// mean of frames 0..k-1), location 0 the pixel's radiance with it.
-// The host inserts after the version line: SHCLIP_PHASE_ORDER N (the order of the phase lobe) and
-// SHCLIP_MAX_ORDER (N, or N + M - 1 with portals, with SHCLIP_EMISSION_ORDER M and
+// shadowed integral of what the unshadowed pass integrates.
+// mc (SHCLIP_RENDER_METHOD_MC): no SH; the whole in-scattering of each source at each step is
+// estimated by the same sampling with the exact phase function p (shclip_evaluate_lobe_profile,
+// the lobe phase_lobe_kind, phase_asymmetry) and, with shadows, times V: the Monte Carlo reference
+// of the medium (long runs), unbiased for the midpoint sum above.
+// The sampled part (the residual, or mc's in-scattering) is the progressive one: location 1
+// receives its running mean over frames (mc_frame_index, residual_previous_mean: the mean of
+// frames 0..k-1), location 0 the pixel's radiance with it.
+// The host inserts after the version line: SHCLIP_PHASE_ORDER N (the order of the phase lobe; 1
+// for mc) and SHCLIP_MAX_ORDER (N, or N + M - 1 with portals, with SHCLIP_EMISSION_ORDER M and
 // SHCLIP_FEATURE_PORTALS), SHCLIP_INTEGRATOR_ZHF or SHCLIP_INTEGRATOR_LEGENDRE, a CPU driver's
-// loop budget, and SHCLIP_FEATURE_SHADOWS for a shadowed render.
+// loop budget, SHCLIP_FEATURE_SHADOWS for a shadowed render and SHCLIP_RENDER_METHOD_MC for mc.
 // Loops run to uniform bounds with straight-line bodies (glsl/README.md).
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -86,8 +91,16 @@ uniform float phase_weights[SHCLIP_PHASE_ORDER];  // w_l above
 
 layout(location = 0) out vec4 color;
 
+// The variants with a sampled part: shadows (the sh methods' residual) and mc.
+#if defined(SHCLIP_FEATURE_SHADOWS) || defined(SHCLIP_RENDER_METHOD_MC)
+#define RENDER_MARCH_SAMPLED
+#endif
+
+#if defined(RENDER_MARCH_SAMPLED)
 #if defined(SHCLIP_FEATURE_SHADOWS)
-#include "lighting_shadows.glsl"  // the BVH (bindings 6, 7), the shadow rays, SHCLIP_MC_INTEGRAND 2 (V - 1)
+// The BVH (bindings 6, 7), the shadow rays, SHCLIP_MC_INTEGRAND 2 (V - 1; 1, V, for mc).
+#include "lighting_shadows.glsl"
+#endif
 #define SHCLIP_MC_MAX_LIGHT_VERTICES SHCLIP_MAX_POLYGON_VERTICES
 #include "shaders/monte_carlo_lighting.glsl"  // light sampling and shclip_mc_integrand_factor
 uniform int mc_frame_index;  // k: this frame's index in the progressive sequence, from 0
@@ -95,8 +108,16 @@ uniform int mc_first_frame;  // the seed's frame is mc_first_frame + k
 layout(binding = 8) uniform sampler2D residual_previous_mean;  // the residual's mean of frames 0..k-1
 layout(location = 1) out vec4 residual_mean;
 
+#if defined(SHCLIP_RENDER_METHOD_MC)
+uniform int phase_lobe_kind;    // SHCLIP_LOBE_HENYEY_GREENSTEIN or SHCLIP_LOBE_SCHLICK (zonal_lobes.glsl)
+uniform float phase_asymmetry;  // g or k
+// The exact phase function p(x), x the cosine of the scattering angle.
+float march_phase(float x) {
+  return shclip_evaluate_lobe_profile(ShclipLobeShape(phase_lobe_kind, 1.0, phase_asymmetry), x);
+}
+#else
 // p_N(x) = sum_(l < N) w_l P_l(x), P_l by Bonnet's recurrence (a straight-line loop body).
-float truncated_phase(float x) {
+float march_phase(float x) {
   float sum = 0.0;
   float legendre = 1.0, previous = 0.0;  // P_l, P_(l-1)
   for (int l = 0; l < SHCLIP_PHASE_ORDER; ++l) {
@@ -107,14 +128,16 @@ float truncated_phase(float x) {
   }
   return sum;
 }
+#endif
 
-// One sample of the occluded residual at x for the eye ray direction d, of the polygon of `count`
-// world-space vertices (sidedness as for the SH term): s_t Omega p_N(w . d) (V(x, w) - 1) for a
-// direction w uniform in solid angle over the polygon, s_t its fan triangle's winding sign; 0 when
-// x sees nothing of it. The caller multiplies by L(w) (world_direction = w). The shading frame of
+// One sample of the sampled part at x for the eye ray direction d, of the polygon of `count`
+// world-space vertices (sidedness as for the SH term): s_t Omega p(w . d) F for a direction w
+// uniform in solid angle over the polygon, s_t its fan triangle's winding sign, p march_phase and
+// F the integrand's factor: V - 1 (the sh methods' residual), V (mc with shadows) or 1 (mc); 0
+// when x sees nothing of it. The caller multiplies by L(w) (world_direction = w). The shading frame of
 // the sampler has z towards the polygon's plane, so that the whole polygon is above its horizon
 // (a point off a plane sees a planar polygon inside that half-space) and the clip keeps it all.
-float occluded_inscattering_sample(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count, bool two_sided, vec3 x,
+float sampled_inscattering(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count, bool two_sided, vec3 x,
                                    vec3 direction, uint random_base, int sample_index, out vec3 world_direction) {
   vec3 newell = vec3(0.0);
   vec3 centre = vec3(0.0);
@@ -138,14 +161,16 @@ float occluded_inscattering_sample(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], i
   float weight = 0.0;
   if (light.triangle_count > 0 && light_sample.triangle >= 0) {
     world_direction = shclip_mc_world_direction(light, light_sample.direction);
-    weight = light_sample.winding_sign * light.total_solid_angle * truncated_phase(dot(world_direction, direction)) *
-             shclip_mc_integrand_factor(light, light_sample.direction);
+    weight = light_sample.winding_sign * light.total_solid_angle * march_phase(dot(world_direction, direction));
+#if SHCLIP_MC_INTEGRAND != 0
+    weight *= shclip_mc_integrand_factor(light, light_sample.direction);
+#endif
   }
   return shclip_is_finite(weight) ? weight : 0.0;
 }
 
 // The random numbers of a pixel's source (a light, or light_count + a portal) in this frame.
-uint occluded_inscattering_random_base(int source) {
+uint sampled_inscattering_random_base(int source) {
 #if defined(SHCLIP_FEATURE_PORTALS)
   int sources = light_count + portal_count;
 #else
@@ -154,8 +179,8 @@ uint occluded_inscattering_random_base(int source) {
   return shclip_mc_random_base(uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * sources + source)));
 }
 
-// L_e T(|x - c|) times one sample of the light's occluded residual at step `step`.
-vec3 light_occluded_inscattering(int light, vec3 x, vec3 direction, int step) {
+// L_e T(|x - c|) times one sample of the light's sampled part at step `step`.
+vec3 light_sampled_inscattering(int light, vec3 x, vec3 direction, int step) {
   vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
   int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
   vec3 centre = vec3(0.0);
@@ -165,8 +190,8 @@ vec3 light_occluded_inscattering(int light, vec3 x, vec3 direction, int step) {
   }
   centre /= float(max(count, 1));
   vec3 world_direction;
-  float weight = occluded_inscattering_sample(vertices, count, render_lights[light].two_sided != 0, x, direction,
-                                              occluded_inscattering_random_base(light), step, world_direction);
+  float weight = sampled_inscattering(vertices, count, render_lights[light].two_sided != 0, x, direction,
+                                              sampled_inscattering_random_base(light), step, world_direction);
   return render_lights[light].radiance.rgb * (exp(-medium_extinction * length(x - centre)) * weight);
 }
 #endif
@@ -242,9 +267,9 @@ vec3 portal_inscattering(int portal, vec3 x, ShclipShadingFrame frame, vec3 prod
 }
 #endif
 
-#if defined(SHCLIP_FEATURE_PORTALS) && defined(SHCLIP_FEATURE_SHADOWS)
-// T(|x - c_P|) L_env(w) times one sample of the portal's occluded residual at step `step`.
-vec3 portal_occluded_inscattering(int portal, vec3 x, vec3 direction, int step) {
+#if defined(SHCLIP_FEATURE_PORTALS) && defined(RENDER_MARCH_SAMPLED)
+// T(|x - c_P|) L_env(w) times one sample of the portal's sampled part at step `step`.
+vec3 portal_sampled_inscattering(int portal, vec3 x, vec3 direction, int step) {
   vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
   int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
   vec3 centre = vec3(0.0);
@@ -254,8 +279,8 @@ vec3 portal_occluded_inscattering(int portal, vec3 x, vec3 direction, int step) 
   }
   centre /= float(max(count, 1));
   vec3 world_direction;
-  float weight = occluded_inscattering_sample(vertices, count, false, x, direction,
-                                              occluded_inscattering_random_base(light_count + portal), step,
+  float weight = sampled_inscattering(vertices, count, false, x, direction,
+                                              sampled_inscattering_random_base(light_count + portal), step,
                                               world_direction);
   return environment_radiance(render_portals[portal].environment, world_direction) *
          (exp(-medium_extinction * length(x - centre)) * weight);
@@ -276,39 +301,47 @@ void main() {
   vec2 segment = ray_segment_in_region(camera_position, direction, kind == 0 ? 1e30 : distance_to_point);
   float length_inside = max(0.0, segment.y - segment.x);
   float step_length = length_inside / float(medium_march_steps);
-  vec3 scattered = vec3(0.0);
-  vec3 occluded = vec3(0.0);  // this frame's estimate of the occluded residual (shadows)
+  vec3 scattered = vec3(0.0);  // the SH terms (deterministic)
+  vec3 sampled = vec3(0.0);    // this frame's estimate of the sampled part (shadows, mc)
   for (int i = 0; i < medium_march_steps; ++i) {
     float s = (float(i) + 0.5) * step_length;
     vec3 x = camera_position + (segment.x + s) * direction;
+#if !defined(SHCLIP_RENDER_METHOD_MC)
     vec3 at_step = vec3(0.0);
     for (int light = 0; light < light_count; ++light) at_step += light_inscattering(light, x, direction);
     scattered += exp(-medium_extinction * s) * step_length * at_step;
-#if defined(SHCLIP_FEATURE_SHADOWS)
-    vec3 occluded_at_step = vec3(0.0);
-    for (int light = 0; light < light_count; ++light) occluded_at_step += light_occluded_inscattering(light, x, direction, i);
-    occluded += exp(-medium_extinction * s) * step_length * occluded_at_step;
+#endif
+#if defined(RENDER_MARCH_SAMPLED)
+    vec3 sampled_at_step = vec3(0.0);
+    for (int light = 0; light < light_count; ++light) sampled_at_step += light_sampled_inscattering(light, x, direction, i);
+    sampled += exp(-medium_extinction * s) * step_length * sampled_at_step;
 #endif
   }
 #if defined(SHCLIP_FEATURE_PORTALS)
+#if !defined(SHCLIP_RENDER_METHOD_MC)
   // The eye ray's frame (z = d; the tangent from the world axis least aligned with d).
   ShclipShadingFrame frame = shclip_make_shading_frame(direction, direction);
+#endif
   for (int portal = 0; portal < portal_count; ++portal) {
+#if !defined(SHCLIP_RENDER_METHOD_MC)
     vec3 product[SHCLIP_MAX_COEFFICIENT_COUNT];
     portal_phase_environment(portal, frame, product);
+#endif
     for (int i = 0; i < medium_march_steps; ++i) {
       float s = (float(i) + 0.5) * step_length;
       vec3 x = camera_position + (segment.x + s) * direction;
+#if !defined(SHCLIP_RENDER_METHOD_MC)
       scattered += (exp(-medium_extinction * s) * step_length) * portal_inscattering(portal, x, frame, product);
-#if defined(SHCLIP_FEATURE_SHADOWS)
-      occluded += (exp(-medium_extinction * s) * step_length) * portal_occluded_inscattering(portal, x, direction, i);
+#endif
+#if defined(RENDER_MARCH_SAMPLED)
+      sampled += (exp(-medium_extinction * s) * step_length) * portal_sampled_inscattering(portal, x, direction, i);
 #endif
     }
   }
 #endif
-#if defined(SHCLIP_FEATURE_SHADOWS)
-  // The residual's running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1).
-  vec3 residual = medium_scattering * occluded;
+#if defined(RENDER_MARCH_SAMPLED)
+  // The sampled part's running mean: mean_k = mean_(k-1) + (x_k - mean_(k-1)) / (k + 1).
+  vec3 residual = medium_scattering * sampled;
   if (mc_frame_index > 0) {
     vec3 previous = texelFetch(residual_previous_mean, pixel, 0).rgb;
     residual = previous + (residual - previous) / float(mc_frame_index + 1);
