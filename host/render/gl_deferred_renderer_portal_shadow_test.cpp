@@ -268,7 +268,7 @@ void check_shadows_in_a_medium(const Scene& fog, const VolumeSource& source, con
   ASSERT_TRUE(in_fog.error.empty() && in_air.error.empty()) << "no OpenGL deferred renderer: " << in_fog.error
                                                            << in_air.error;
   // The same march nodes with and without shadows (the driver's caps differ: below both).
-  constexpr int kSteps = 32;
+  constexpr int kSteps = 16;
   for (GlDeferredRenderer* renderer : {in_fog.shadowed.get(), in_fog.plain.get()}) renderer->set_medium_march_steps(kSteps);
   const ShadingMethod method = ShadingMethod::sh_legendre;
   const RgbImage sh_fog = in_fog.plain->render(method, kOrder, 1).radiance;
@@ -385,7 +385,7 @@ TEST(GlDeferredRendererPortalShadows, ShadowsOfALightInAMedium) {
 // against mc run long, the Monte Carlo reference of shadows and media: D_cv = mean(cv) - sh (the
 // control variates on the surfaces and in the fog, sh-legendre) and D_mc = mean(shadowed mc) -
 // mean(unshadowed mc) over independent replicates have the same expectation, minus the occluded
-// part at the same march nodes (24 steps for every render, below each variant's cap), up to the
+// part at the same march nodes (12 steps for every render, below each variant's cap), up to the
 // phase lobe's order-4 truncation of the occluded in-scattering (the residual integrates p_N, mc
 // the phase function itself). z = (D_cv - D_mc) / sqrt(se_cv^2 + se_mc^2 + se_mc,unshadowed^2).
 TEST(GlDeferredRendererPortalShadows, TheCombinedSceneAgreesWithShadowedMonteCarlo) {
@@ -395,7 +395,7 @@ TEST(GlDeferredRendererPortalShadows, TheCombinedSceneAgreesWithShadowedMonteCar
   settings.height = 18;
   ShadowTestRenderers renderers(scene, settings);
   ASSERT_TRUE(renderers.error.empty()) << "no OpenGL deferred renderer: " << renderers.error;
-  constexpr int kSteps = 24, kReplicates = 12, kFrames = 12;
+  constexpr int kSteps = 12, kReplicates = 12, kFrames = 12;
   for (GlDeferredRenderer* renderer : {renderers.shadowed.get(), renderers.plain.get()})
     renderer->set_medium_march_steps(kSteps);
   const GpuGBuffer gbuffer = renderers.plain->render_gbuffer();

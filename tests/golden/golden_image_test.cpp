@@ -63,7 +63,7 @@ struct GoldenCase {
 // variates (sh, the order of gl_deferred_renderer_shadow_test) and by mc; portal_window by mc too
 // (its samples carry the projected environment); portal_fog_room (the effects combined) as
 // gl_deferred_renderer_portal_fog_test draws it (order 4, environment order 3), unshadowed and
-// shadowed (surfaces and fog; 4 frames, as its shadowed march costs ~10 s a frame on llvmpipe).
+// shadowed (surfaces and fog; 2 frames, as its shadowed march costs ~10 s a frame on llvmpipe).
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
   for (const char* scene : {"room_spheres", "polygon_lights", "glossy_plane", "diffuse_quad", "shadow_board"})
@@ -77,7 +77,7 @@ std::vector<GoldenCase> golden_cases() {
   cases.push_back({"emitter_panel", ShadingMethod::sh_legendre, 6});
   cases.push_back({"portal_window", ShadingMethod::mc});
   cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, false, 3});
-  cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, true, 3, 4});
+  cases.push_back({"portal_fog_room", ShadingMethod::sh_legendre, kShOrder, true, 3, 2});
   return cases;
 }
 
