@@ -123,6 +123,15 @@ void check_material_orders(const Scene& scene, const RenderPlan& plan, const std
 }
 }  // namespace
 
+void GlDeferredRenderer::make_render_target(unsigned& texture, unsigned internal_format, unsigned format) {
+  const gpu::GlFunctions& gl = context_->gl();
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width_, height_, 0, format, GL_FLOAT, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
 GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height,
                                        const GlDeferredRendererOptions& options)
     : scene_(scene), width_(width), height_(height) {
@@ -290,25 +299,14 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   }
 
-  // Render targets: nearest filtering (texelFetch; no mipmaps, so the textures are complete).
-  const auto make_target = [&](unsigned& texture, GLenum internal_format, GLenum format) {
-    gl.GenTextures(1, &texture);
-    gl.BindTexture(GL_TEXTURE_2D, texture);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width_, height_, 0, format, GL_FLOAT,
-                  nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  };
-  for (unsigned& texture : gbuffer_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
-  make_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
-  make_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
-  make_target(monte_carlo_history_texture_, GL_RGBA32F, GL_RGBA);
+  for (unsigned& texture : gbuffer_textures_) make_render_target(texture, GL_RGBA32F, GL_RGBA);
+  make_render_target(depth_texture_, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT);
+  make_render_target(radiance_texture_, GL_RGBA32F, GL_RGBA);
+  make_render_target(monte_carlo_history_texture_, GL_RGBA32F, GL_RGBA);
 #if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::medium)) {
-    make_target(medium_texture_, GL_RGBA32F, GL_RGBA);
+    make_render_target(medium_texture_, GL_RGBA32F, GL_RGBA);
     medium_region_ = medium_region(scene);
-    // The march's sampled part (shadows, mc): its running mean.
-    for (unsigned& texture : medium_residual_textures_) make_target(texture, GL_RGBA32F, GL_RGBA);
   }
 #endif
   gl.BindTexture(GL_TEXTURE_2D, 0);
@@ -494,6 +492,11 @@ void GlDeferredRenderer::draw_ray_march(unsigned program, int order, int steps, 
   const HomogeneousMedium& medium = *scene_.medium;
   gl.BindFramebuffer(GL_FRAMEBUFFER, medium_framebuffer_);
   if (sampled) {
+    // The sampled part's running mean (shadows, mc), made by the first frame that needs it.
+    if (!medium_residual_textures_[0]) {
+      for (unsigned& texture : medium_residual_textures_) make_render_target(texture, GL_RGBA32F, GL_RGBA);
+      gl.BindTexture(GL_TEXTURE_2D, 0);
+    }
     // The sampled part's running mean (ray_march.frag, location 1): last frame's target becomes the
     // history this frame reads (frame 0 ignores it).
     std::swap(medium_residual_textures_[0], medium_residual_textures_[1]);

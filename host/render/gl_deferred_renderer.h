@@ -195,6 +195,8 @@ class GlDeferredRenderer {
   unsigned ray_march_program(ShadingMethod method, int order, int steps, double& compile_seconds);
   // sampled: the variant with a sampled part (the occluded residual with shadows, mc's
   // in-scattering); monte_carlo_frame: the progressive frame index (its running mean).
+  // A width_ x height_ render target, nearest-filtered (texelFetch; no mipmaps, so it is complete).
+  void make_render_target(unsigned& texture, unsigned internal_format, unsigned format);
   void draw_ray_march(unsigned program, int order, int steps, bool sampled, int monte_carlo_frame = 0);
   RgbImage read_radiance();
 

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,7 @@
 #include "environment_projection.h"
 #include "gl_deferred_renderer.h"
 #include "medium_region.h"
+#include "medium_scattering.h"
 #include "portal_environments.h"
 #include "shclip/zonal_lobes.h"
 #include "triangle_bvh.h"
@@ -140,31 +142,12 @@ TEST(GlDeferredRendererPortalShadows, TheResidualThroughAPortalIsShadowedMinusUn
 }
 
 // The eye ray's transmittance to a surface point in the medium's region (ray_march.frag's
-// ray_segment_in_region, in double), and a point's transmittance to a polygon's vertex mean.
+// ray_segment_in_region, in double).
 double eye_transmittance(const Scene& scene, const AxisAlignedBox& region, const glm::dvec3& point) {
   const glm::dvec3 eye = scene.camera.position();
-  const glm::dvec3 to_point = point - eye;
-  const double distance = glm::length(to_point);
-  const glm::dvec3 direction = to_point / distance;
-  double enter = 0, exit = distance;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (std::abs(direction[axis]) < 1e-20) {
-      if (eye[axis] < region.lower[axis] || eye[axis] > region.upper[axis]) return 1.0;
-      continue;
-    }
-    const double near = (region.lower[axis] - eye[axis]) / direction[axis];
-    const double far = (region.upper[axis] - eye[axis]) / direction[axis];
-    enter = std::max(enter, std::min(near, far));
-    exit = std::min(exit, std::max(near, far));
-  }
-  return std::exp(-scene.medium->extinction * std::max(0.0, exit - enter));
-}
-
-double centre_transmittance(const Scene& scene, const std::vector<glm::dvec3>& vertices, const glm::dvec3& point) {
-  glm::dvec3 centre(0.0);
-  for (const glm::dvec3& vertex : vertices) centre += vertex;
-  centre /= static_cast<double>(vertices.size());
-  return std::exp(-scene.medium->extinction * glm::length(point - centre));
+  const double distance = glm::length(point - eye);
+  const std::optional<RaySegment> segment = ray_segment_in_box(region, eye, (point - eye) / distance, distance);
+  return segment ? std::exp(-scene.medium->extinction * (segment->exit - segment->enter)) : 1.0;
 }
 
 // P_l(x) for l < count (Bonnet's recurrence), weighted: sum_l weights[l] P_l(x).
@@ -187,8 +170,15 @@ struct VolumeSource {
   bool two_sided = false;
   double red_radiance = 0;                  // a light's
   const EnvironmentProjection* environment = nullptr;  // a portal's (then red_radiance is unused)
+  const PolygonLight* light = nullptr;                 // the source itself: one of the two is set
+  const PolygonPortal* portal = nullptr;
   double radiance(const glm::dvec3& direction) const {
     return environment ? environment->radiance(direction).r : red_radiance;
+  }
+  // The transmittance at the polygon's centre, as the renderer applies it (medium_scattering.h).
+  double transmittance_at_centre(const HomogeneousMedium& medium, const glm::dvec3& point) const {
+    return light ? light_transmittance_at_centre(medium, *light, point)
+                 : portal_transmittance_at_centre(medium, *portal, point);
   }
 };
 
@@ -280,7 +270,7 @@ void check_shadows_in_a_medium(const Scene& fog, const VolumeSource& source, con
   for (std::size_t p = 0; p < settings.pixels(); ++p)
     if (gbuffer.kind[p] == GpuPixelKind::surface) {
       const glm::dvec3 point(gbuffer.position[p]);
-      attenuation[p] = eye_transmittance(fog, region, point) * centre_transmittance(fog, source.vertices, point);
+      attenuation[p] = eye_transmittance(fog, region, point) * source.transmittance_at_centre(*fog.medium, point);
     }
   // R_vol over replicates (red), 8 frames of 1 sample each.
   constexpr int kReplicates = 12, kFrames = 8;
@@ -366,6 +356,7 @@ TEST(GlDeferredRendererPortalShadows, ShadowsOfAPortalInAMedium) {
   source.vertices = fog.portals[0].vertices;
   source.front_normal = fog.portals[0].front_normal;
   source.environment = &projection;
+  source.portal = &fog.portals[0];
   check_shadows_in_a_medium(fog, source, "portal_fog_room, light off");
 }
 
@@ -378,6 +369,7 @@ TEST(GlDeferredRendererPortalShadows, ShadowsOfALightInAMedium) {
   source.front_normal = fog.lights[0].front_normal;
   source.two_sided = fog.lights[0].two_sided;
   source.red_radiance = fog.lights[0].radiance.r;
+  source.light = &fog.lights[0];
   check_shadows_in_a_medium(fog, source, "portal_fog_room, portal removed");
 }
 

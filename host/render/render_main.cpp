@@ -363,6 +363,11 @@ int main(int argc, char** argv) {
                       "%d frames\n",
                       method == ShadingMethod::mc ? "shadowed samples" : "control variates: SH integral + occluded residual",
                       arguments.samples, arguments.frames);
+        if ((shadowed || method == ShadingMethod::mc) && scene.medium)
+          std::printf("medium: the fog is sampled too (%s per march step and source per frame), so it converges "
+                      "over the %d frames like the surfaces\n",
+                      method == ShadingMethod::mc ? "one direction sample" : "one shadow ray",
+                      arguments.frames);
         if (!arguments.error_roughness_ranges.empty()) gbuffer = renderer.render_gbuffer();
         return result.radiance;
       };

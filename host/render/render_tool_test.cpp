@@ -424,10 +424,12 @@ TEST_F(RenderTool, DrawsTheCombinedSceneWithShadowsAndRejectsItElsewhere) {
   EXPECT_EQ(drawn.exit_code, 0) << drawn.err;
   EXPECT_TRUE(fs::exists(path("room.exr")));
   EXPECT_EQ(drawn.err.find("unshadowed"), std::string::npos) << drawn.err;
+  EXPECT_NE(drawn.out.find("medium: the fog is sampled too (one shadow ray"), std::string::npos) << drawn.out;
   const ToolRun mc = run("'" + room + "' --size 8x4 --frames 2 --method mc --out '" + path("room_mc.exr") + "'");
   EXPECT_EQ(mc.exit_code, 0) << mc.err;
   EXPECT_TRUE(fs::exists(path("room_mc.exr")));
   EXPECT_EQ(mc.err.find("unshadowed"), std::string::npos) << mc.err;
+  EXPECT_NE(mc.out.find("medium: the fog is sampled too (one direction sample"), std::string::npos) << mc.out;
   for (const char* method : {"ltc", "arvo"}) {
     const ToolRun rejected =
         run("'" + room + "' --size 8x4 --quiet --method " + method + " --out '" + path("x.exr") + "'");
