@@ -58,6 +58,7 @@ namespace shclip::gpu {
   /* added for the deferred renderer (host/render) */                   \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                      \
   X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                    \
+  X(PFNGLUNIFORM1IVPROC, Uniform1iv)                                    \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                      \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                        \
   X(PFNGLGENTEXTURESPROC, GenTextures)                                  \

@@ -104,10 +104,8 @@ int medium_march_steps_for_driver(int requested, int light_count, int max_vertic
 }
 
 namespace {
-// GlDeferredRendererOptions::material_orders: one order in 1..maximum_order per material, and a
-// scene the per-material variant draws (polygon lights only: not with emitters or portals).
-void check_material_orders(const Scene& scene, const RenderPlan& plan, const std::vector<int>& orders,
-                           int maximum_order) {
+// GlDeferredRendererOptions::material_orders: one order in 1..maximum_order per material.
+void check_material_orders(const Scene& scene, const std::vector<int>& orders, int maximum_order) {
   if (orders.empty()) return;
   if (orders.size() != scene.materials.size())
     throw InvalidInput("material orders: " + std::to_string(orders.size()) + " given for " +
@@ -116,10 +114,6 @@ void check_material_orders(const Scene& scene, const RenderPlan& plan, const std
     if (orders[k] < 1 || orders[k] > maximum_order)
       throw InvalidInput("material orders: order " + std::to_string(orders[k]) + " for material " + std::to_string(k) +
                          " ('" + scene.materials[k].name + "'), outside 1.." + std::to_string(maximum_order));
-  for (SceneFeature effect : {SceneFeature::emitters, SceneFeature::portals})
-    if (plan.features.has(effect))
-      throw NotImplementedYet(std::string("per-material SH orders in a scene with ") + scene_feature_name(effect) +
-                              ": not implemented yet in the OpenGL deferred renderer (give one order)");
 }
 }  // namespace
 
@@ -157,7 +151,7 @@ GlDeferredRenderer::GlDeferredRenderer(const Scene& scene, int width, int height
   plan_ = make_renderer_plan(scene_features, drawn,
                              "the OpenGL deferred renderer built without the scene effects (SHCLIP_RENDER_EFFECTS=0)");
 #endif
-  check_material_orders(scene, plan_, options.material_orders, kMaximumShOrder);
+  check_material_orders(scene, options.material_orders, kMaximumShOrder);
 #if SHCLIP_RENDER_EFFECTS
   if (plan_.features.has(SceneFeature::emitters))
     for (const PolygonLight& light : scene.lights)
@@ -374,7 +368,7 @@ GlDeferredRenderer::~GlDeferredRenderer() {
   if (emission_profile_buffer_) gl.DeleteBuffers(1, &emission_profile_buffer_);
   if (material_order_buffer_) gl.DeleteBuffers(1, &material_order_buffer_);
   if (shadow_bvh_buffers_[0]) gl.DeleteBuffers(2, shadow_bvh_buffers_);
-  for (const auto& [order, buffer] : triple_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
+  for (const auto& [order, table] : triple_product_buffers_) gl.DeleteBuffers(1, &table.buffer);
   for (const auto& [order, buffer] : portal_phase_product_buffers_) gl.DeleteBuffers(1, &buffer.first);
   if (portal_buffer_) gl.DeleteBuffers(1, &portal_buffer_);
   if (environment_weight_buffer_) gl.DeleteBuffers(1, &environment_weight_buffer_);
@@ -426,19 +420,26 @@ unsigned GlDeferredRenderer::lighting_program(ShadingMethod method, int order, d
       shading_method_uses_order(method) && !triple_product_buffers_.count(order)) {
     // The triple products G(k, i, j), k < order^2 (BRDF), i < (order + M - 1)^2 (polygon),
     // j < M^2 (emission or environment): lighting.frag's std430 TripleProduct (int, int, int, float).
+    // The table runs in increasing k, so a surface of BRDF order n <= order (per-material orders)
+    // reads its first count_below_order[n] entries: those of k < n^2, whose i are below
+    // (n + M - 1)^2 (G(k, i, j) = 0 for band(i) > band(k) + band(j)), the same entries in the same
+    // order as the order-n table's.
     const std::vector<SphericalHarmonicTripleProduct> table =
         spherical_harmonic_triple_products(order, order + emission_order_ - 1, emission_order_);
     std::vector<std::int32_t> words;
-    int kept = 0;
+    TripleProductBuffer kept;
+    kept.count_below_order.assign(static_cast<std::size_t>(order) + 1, 0);
     for (const SphericalHarmonicTripleProduct& entry : table) {
       // Only results with m >= 0: the BRDF table's coefficients of m < 0 are 0 (the view is in the
       // xz-plane; brdf_sh_table.glsl skips them), so those sums would never be read.
       const int band = static_cast<int>(std::sqrt(static_cast<double>(entry.result)) + 1e-9);
       if (entry.result < band * (band + 1)) continue;
-      ++kept;
+      ++kept.count;
+      for (int n = band + 1; n <= order; ++n) ++kept.count_below_order[static_cast<std::size_t>(n)];
       words.insert(words.end(), {entry.result, entry.first, entry.second, float_bits(static_cast<float>(entry.value))});
     }
-    triple_product_buffers_[order] = {static_storage_buffer(context_->gl(), std::move(words)), kept};
+    kept.buffer = static_storage_buffer(context_->gl(), std::move(words));
+    triple_product_buffers_[order] = std::move(kept);
   }
 #endif
   return program;
@@ -705,8 +706,12 @@ void GlDeferredRenderer::draw_lighting(unsigned program, int monte_carlo_frame) 
   // The emission profiles (the sh methods' SH product and the Monte Carlo estimator's samples).
   if (emission_profile_buffer_) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, emission_profile_buffer_);
   if (const auto found = triple_product_buffers_.find(current_order_); found != triple_product_buffers_.end()) {
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, found->second.first);
-    gl.Uniform1i(gl.GetUniformLocation(program, "triple_product_count"), found->second.second);
+    const TripleProductBuffer& table = found->second;
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, table.buffer);
+    gl.Uniform1i(gl.GetUniformLocation(program, "triple_product_count"), table.count);
+    // Per-material orders (lighting.frag): the prefix lengths, n = 0..order (location -1 without).
+    gl.Uniform1iv(gl.GetUniformLocation(program, "triple_product_count_below_order"),
+                  static_cast<GLsizei>(table.count_below_order.size()), table.count_below_order.data());
   }
   if (portal_buffer_) {  // shaders/portal_lighting.glsl
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, portal_buffer_);

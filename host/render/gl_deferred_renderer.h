@@ -88,8 +88,9 @@ struct GlDeferredRendererOptions {
   // Per-material SH orders of the sh methods (host/brdf_sh/material_order.h picks them from an
   // error budget; shclip-render --order auto): one per scene material, each in 1..16, a surface of
   // material k integrated at min(material_orders[k], the render's order). Empty (the default):
-  // every surface at the render's order. Polygon lights only: a scene with emitters or portals
-  // and material orders is rejected (NotImplementedYet); ltc, arvo and mc ignore them.
+  // every surface at the render's order. With emitters or portals, order n is the BRDF's: the
+  // product with the order-M emission or environment is projected to n + M - 1, as a render at
+  // order n does (lighting.frag). ltc, arvo and mc ignore them.
   std::vector<int> material_orders;
 };
 
@@ -226,10 +227,16 @@ class GlDeferredRenderer {
   AxisAlignedBox medium_region_;
   RenderPlan plan_;              // the scene's features: the lighting shader's feature #defines
   // Band-limited emitters (plan_ has emitters): the profiles' order M, the per-light profiles
-  // (lighting.frag's EmissionProfile), and per SH order the triple-product table and its length.
+  // (lighting.frag's EmissionProfile), and per SH order the triple-product table: its buffer, its
+  // length and, for per-material orders, the length of its prefix of results k < n^2 per n.
   int emission_order_ = 1;
   unsigned emission_profile_buffer_ = 0;
-  std::map<int, std::pair<unsigned, int>> triple_product_buffers_;
+  struct TripleProductBuffer {
+    unsigned buffer = 0;
+    int count = 0;
+    std::vector<int> count_below_order;  // [n]: entries with result k < n^2, n = 0..order
+  };
+  std::map<int, TripleProductBuffer> triple_product_buffers_;
   // Portals (plan_ has portals; portal_render_data.h): the portals and the environments' lobe
   // weights; emission_order_ is then at least the environment order.
   unsigned portal_buffer_ = 0, environment_weight_buffer_ = 0;

@@ -89,9 +89,11 @@ TEST(GlDeferredRendererPortalFog, ShMethodsMatchTheReferenceOfTheProjectedEnviro
                 "surfaces, %.4g on the background\n",
                 shading_method_name(method), kOrder, kEnvironmentOrder, renderer.last_medium_march_steps(),
                 render.compile_seconds, surface_error, background_error);
-    // Measured (llvmpipe): sh-legendre (64 steps) 0.0219 and 0.00231, sh (40 steps, the CPU
-    // driver's cap for its ZHF projection) 0.0219 and 0.00252; allowed 1.5x. The surfaces' error is
-    // the BRDF table's truncation at order 4 (as without the medium); the background's, in-
+    // Measured (llvmpipe): sh-legendre (64 steps) 0.0244 and 0.00231, sh (40 steps, the CPU
+    // driver's cap for its ZHF projection) 0.0244 and 0.00252; allowed 0.033 and 0.0038 (set at
+    // 1.5x the 0.0219 measured when the quad light was integrated at order 6 = 4 + 3 - 1, the
+    // portal product's order, instead of the order asked for). The surfaces' error is the BRDF
+    // table's truncation at order 4 (as without the medium); the background's, in-
     // scattering only, the phase lobe's truncation and the march (0.0107 for sh at 16 steps). A
     // missing portal term moves the error to its share, over 20x the allowed error.
     EXPECT_LT(surface_error, 0.033);

@@ -382,7 +382,8 @@ TEST_F(RenderTool, RendersTheFogScene) {
 }
 
 // --order auto: the per-material orders from the error budget, printed, and the shader compiled at
-// the largest (diffuse_quad: one matte material, order 3 at the default 5%); the usage errors.
+// the largest (diffuse_quad and emitter_panel: one matte material, order 3 at the default 5%); the
+// usage errors.
 TEST_F(RenderTool, OrderAutoPicksAnOrderPerMaterialFromTheErrorBudget) {
   const std::string quad = std::string(SHCLIP_SCENES_DIRECTORY) + "/diffuse_quad.gltf";
   const ToolRun automatic =
@@ -398,6 +399,14 @@ TEST_F(RenderTool, OrderAutoPicksAnOrderPerMaterialFromTheErrorBudget) {
   ASSERT_EQ(loose.exit_code, 0) << loose.err;
   EXPECT_NE(loose.out.find("for an error budget of 0.3"), std::string::npos) << loose.out;
   EXPECT_EQ(loose.out.find("order 3, estimated error"), std::string::npos) << loose.out;  // fewer bands
+  // With an effect: the emitter's product is formed at each material's order (emitter_panel).
+  const std::string panel = std::string(SHCLIP_SCENES_DIRECTORY) + "/emitter_panel.gltf";
+  const ToolRun emitters =
+      run("'" + panel + "' --method sh-legendre --order auto --size 16x9 --frames 1 --out '" + path("panel.exr") + "'");
+  ASSERT_EQ(emitters.exit_code, 0) << emitters.err;
+  EXPECT_NE(emitters.out.find("material 'matte': roughness 1, order 3, estimated error"), std::string::npos)
+      << emitters.out;
+  EXPECT_TRUE(fs::exists(path("panel.exr")));
   // The usage errors (exit 2) and the backend that does not draw per-material orders (exit 1).
   for (const char* arguments : {" --error-budget 0.1", " --order auto --error-budget 0", " --order auto --error-budget x",
                                 " --order automatic"}) {

@@ -60,13 +60,14 @@
 //                                  become progressive like mc (the running mean over frames). In a
 //                                  medium the shadowed terms are attenuated as the unshadowed ones
 //                                  (the in-scattering's shadows are ray_march.frag's)
-//   SHCLIP_RENDER_MATERIAL_ORDERS  per-material SH orders (OpenGL sh methods, polygon lights; the
-//                                  host rejects it with emitters or portals): a surface of material
-//                                  k is integrated at order min(material_sh_orders[k],
-//                                  SHCLIP_MAX_ORDER) (the projection and the BRDF table's sum), the
-//                                  orders chosen by the host from an error budget
-//                                  (host/brdf_sh/material_order.h); without it every surface at
-//                                  SHCLIP_MAX_ORDER
+//   SHCLIP_RENDER_MATERIAL_ORDERS  per-material SH orders (OpenGL sh methods): a surface of
+//                                  material k is integrated at BRDF order n = min(material_sh_orders[k],
+//                                  SHCLIP_BRDF_ORDER or, without emitters and portals, SHCLIP_MAX_ORDER):
+//                                  the BRDF table's sum to n, the polygon projected to n (with
+//                                  emitters or portals to n + M - 1, and the triple products of
+//                                  results k < n^2 only), the orders chosen by the host from an
+//                                  error budget (host/brdf_sh/material_order.h); without it every
+//                                  surface at the compiled order
 //   SHCLIP_FEATURE_PORTALS for ltc, arvo or under Vulkan, SHCLIP_FEATURE_SHADOWS for ltc,
 //                                  arvo or under Vulkan (and EMITTERS for the other methods, MEDIUM
 //                                  under Vulkan): not implemented yet (issue 7): each stops the
@@ -172,9 +173,8 @@ vec3 render_emission_factor(vec3 direction) {
 #if defined(SHCLIP_FEATURE_MEDIUM) && defined(SHCLIP_RENDER_VULKAN)
 #error "SHCLIP_FEATURE_MEDIUM: participating media are not implemented yet in the Vulkan lighting pass (issue 7)"
 #endif
-#if defined(SHCLIP_RENDER_MATERIAL_ORDERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN) || \
-                                               defined(SHCLIP_FEATURE_EMITTERS) || defined(SHCLIP_FEATURE_PORTALS))
-#error "SHCLIP_RENDER_MATERIAL_ORDERS: per-material orders are implemented for the sh methods under OpenGL with polygon lights only"
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS) && (!defined(SHCLIP_RENDER_METHOD_SH) || defined(SHCLIP_RENDER_VULKAN))
+#error "SHCLIP_RENDER_MATERIAL_ORDERS: per-material orders are implemented for the sh methods under OpenGL only"
 #endif
 #if defined(SHCLIP_FEATURE_SHADOWS) && (!defined(SHCLIP_RENDER_PROGRESSIVE) || defined(SHCLIP_RENDER_VULKAN))
 #error "SHCLIP_FEATURE_SHADOWS: shadows are not implemented yet in the lighting pass but for the sh, sh-legendre and mc methods under OpenGL (issue 7)"
@@ -247,6 +247,10 @@ layout(std430, binding = 3) readonly buffer TripleProducts {
   TripleProduct triple_products[];
 };
 uniform int triple_product_count;
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS) && defined(SHCLIP_BRDF_ORDER)
+// [n]: the table's entries of results k < n^2, its first ones (the host writes it in increasing k).
+uniform int triple_product_count_below_order[SHCLIP_BRDF_ORDER + 1];
+#endif
 #endif
 
 #if defined(SHCLIP_RENDER_PROGRESSIVE) && !defined(SHCLIP_RENDER_VULKAN)
@@ -276,11 +280,26 @@ float medium_light_transmittance(int light, vec3 position) {
 layout(std430, binding = 8) readonly buffer MaterialShOrders {
   int material_sh_orders[];
 };
-// The order a surface point is integrated at: its material's, or (without per-material orders)
-// the compile-time constant, so that those variants compile exactly as with one order.
-#define RENDER_SH_ORDER(point) (point).sh_order
+// The BRDF order a surface point is integrated at: its material's, or (without per-material
+// orders) the compile-time constant, so that those variants compile exactly as with one order.
+#define RENDER_BRDF_ORDER(point) (point).sh_order
 #else
-#define RENDER_SH_ORDER(point) SHCLIP_MAX_ORDER
+#define RENDER_BRDF_ORDER(point) RENDER_COMPILED_BRDF_ORDER
+#endif
+// With emitters or portals the polygon is projected to the product's order n + M - 1, and the
+// triple products read are those of the BRDF's results (k < n^2).
+#if defined(SHCLIP_BRDF_ORDER)
+#define RENDER_COMPILED_BRDF_ORDER SHCLIP_BRDF_ORDER
+#if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
+#define RENDER_PROJECTION_ORDER(point) ((point).sh_order + SHCLIP_EMISSION_ORDER - 1)
+#define RENDER_TRIPLE_PRODUCT_COUNT(point) triple_product_count_below_order[(point).sh_order]
+#else
+#define RENDER_PROJECTION_ORDER(point) SHCLIP_MAX_ORDER
+#define RENDER_TRIPLE_PRODUCT_COUNT(point) triple_product_count
+#endif
+#else
+#define RENDER_COMPILED_BRDF_ORDER SHCLIP_MAX_ORDER
+#define RENDER_PROJECTION_ORDER(point) RENDER_BRDF_ORDER(point)
 #endif
 
 struct SurfacePoint {
@@ -374,7 +393,7 @@ void emission_weighted_basis_integrals(int light, SurfacePoint point, float basi
     for (int m = -l; m <= l; ++m) emission[l * (l + 1) + m] *= factor;
   }
   for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) weighted[k] = 0.0;
-  for (int t = 0; t < triple_product_count; ++t) {
+  for (int t = 0; t < RENDER_TRIPLE_PRODUCT_COUNT(point); ++t) {
     TripleProduct entry = triple_products[t];
     weighted[entry.result_index] += entry.value * basis_integrals[entry.polygon_index] * emission[entry.emission_index];
   }
@@ -395,17 +414,19 @@ vec3 light_contribution(int light, SurfacePoint point) {
   float facing = shclip_apply_light_sidedness(1.0, shclip_polygon_solid_angle(polygon), two_sided);
   ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
   float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
-  shclip_project_polygon_onto_spherical_harmonics(visible, RENDER_SH_ORDER(point), basis_integrals);
 #if defined(SHCLIP_FEATURE_EMITTERS)
+  shclip_project_polygon_onto_spherical_harmonics(visible, RENDER_PROJECTION_ORDER(point), basis_integrals);
   float emission_weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
   emission_weighted_basis_integrals(light, point, basis_integrals, emission_weighted);
   vec3 parts = shclip_brdf_sh_integrate_parts(emission_weighted, point.roughness, point.frame.cos_theta_view,
-                                              SHCLIP_BRDF_ORDER);
+                                              RENDER_BRDF_ORDER(point));
 #else
+  // A uniform light (in a scene with portals too): the polygon at the BRDF's order alone.
+  shclip_project_polygon_onto_spherical_harmonics(visible, RENDER_BRDF_ORDER(point), basis_integrals);
   // (integral of A, of B, of C): the cosine-weighted GGX's F0-linear part, its constant part and
   // the Lambert lobe max(0, z) / pi.
   vec3 parts = shclip_brdf_sh_integrate_parts(basis_integrals, point.roughness, point.frame.cos_theta_view,
-                                              RENDER_SH_ORDER(point));
+                                              RENDER_BRDF_ORDER(point));
 #endif
   vec3 brdf_integral = point.specular_f0 * parts.x + vec3(parts.y) + point.diffuse_albedo * parts.z;
 #if defined(SHCLIP_FEATURE_SHADOWS)
@@ -482,7 +503,7 @@ void main() {
     point.specular_f0 = specular_and_exponent.rgb;
     point.phong_exponent = specular_and_exponent.w;
 #if defined(SHCLIP_RENDER_MATERIAL_ORDERS)
-    point.sh_order = clamp(material_sh_orders[int(normal_and_material.w + 0.5)], 1, SHCLIP_MAX_ORDER);
+    point.sh_order = clamp(material_sh_orders[int(normal_and_material.w + 0.5)], 1, RENDER_COMPILED_BRDF_ORDER);
 #endif
 #if defined(SHCLIP_FEATURE_POLYGON_LIGHTS) || defined(SHCLIP_FEATURE_EMITTERS)
 #if defined(SHCLIP_FEATURE_MEDIUM)

@@ -38,12 +38,12 @@ vec3 portal_contribution(int portal, SurfacePoint point) {
   float above_horizon = point.frame.cos_theta_view > 0.0 ? 1.0 : 0.0;
   ShclipPolygon visible = shclip_clip_polygon_to_hemisphere(polygon, vec3(0.0, 0.0, 1.0));
   float basis_integrals[SHCLIP_MAX_COEFFICIENT_COUNT];
-  shclip_project_polygon_onto_spherical_harmonics(visible, SHCLIP_MAX_ORDER, basis_integrals);
+  shclip_project_polygon_onto_spherical_harmonics(visible, RENDER_PROJECTION_ORDER(point), basis_integrals);
   vec3 environment[SHCLIP_ENVIRONMENT_COEFFICIENT_COUNT];
   environment_in_shading_frame(render_portals[portal].environment, point.frame, environment);
   vec3 weighted[SHCLIP_MAX_COEFFICIENT_COUNT];
   for (int k = 0; k < SHCLIP_MAX_COEFFICIENT_COUNT; ++k) weighted[k] = vec3(0.0);
-  for (int t = 0; t < triple_product_count; ++t) {
+  for (int t = 0; t < RENDER_TRIPLE_PRODUCT_COUNT(point); ++t) {
     TripleProduct entry = triple_products[t];
     weighted[entry.result_index] += (entry.value * basis_integrals[entry.polygon_index]) * environment[entry.emission_index];
   }
@@ -56,9 +56,9 @@ vec3 portal_contribution(int portal, SurfacePoint point) {
     blue[k] = weighted[k].b;
   }
   // (integral of A, of B, of C) per channel, as a light's (lighting.frag).
-  vec3 red_parts = shclip_brdf_sh_integrate_parts(red, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
-  vec3 green_parts = shclip_brdf_sh_integrate_parts(green, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
-  vec3 blue_parts = shclip_brdf_sh_integrate_parts(blue, point.roughness, point.frame.cos_theta_view, SHCLIP_BRDF_ORDER);
+  vec3 red_parts = shclip_brdf_sh_integrate_parts(red, point.roughness, point.frame.cos_theta_view, RENDER_BRDF_ORDER(point));
+  vec3 green_parts = shclip_brdf_sh_integrate_parts(green, point.roughness, point.frame.cos_theta_view, RENDER_BRDF_ORDER(point));
+  vec3 blue_parts = shclip_brdf_sh_integrate_parts(blue, point.roughness, point.frame.cos_theta_view, RENDER_BRDF_ORDER(point));
   vec3 brdf_integral = vec3(point.specular_f0.r * red_parts.x + red_parts.y + point.diffuse_albedo.r * red_parts.z,
                             point.specular_f0.g * green_parts.x + green_parts.y + point.diffuse_albedo.g * green_parts.z,
                             point.specular_f0.b * blue_parts.x + blue_parts.y + point.diffuse_albedo.b * blue_parts.z);
