@@ -2,6 +2,7 @@
 
 import os
 import platform
+import subprocess
 
 
 def cpu_model():
@@ -55,6 +56,19 @@ def load_average():
         return [round(value, 2) for value in os.getloadavg()]
     except OSError:
         return None
+
+
+def source_revision(root):
+    """{commit, modified}: the checkout's commit (`git rev-parse --short HEAD`) and whether tracked
+    files differ from it; None outside a git checkout or without git."""
+    try:
+        commit = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                                check=True).stdout.strip()
+        changes = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no"],
+                                 capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return {"commit": commit, "modified": bool(changes)}
 
 
 def describe():

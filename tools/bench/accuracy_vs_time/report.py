@@ -465,6 +465,15 @@ def material_orders_section(material_orders, runs):
                         "estimated error.", ""]
 
 
+def source_line(meta):
+    """The commit the run measured (run.py's meta["source"], machine.source_revision)."""
+    source = meta.get("source")
+    if not source or not source.get("commit"):
+        return "- Source: not recorded"
+    return (f"- Source: commit {source['commit']}"
+            + (", with uncommitted changes to tracked files" if source.get("modified") else ""))
+
+
 def duration_line(meta):
     """The run's duration against the issue's 20-minute limit."""
     duration = meta.get("duration_s")
@@ -641,6 +650,7 @@ def main(argv=None):
              f"- Machine: {description.get('cpu')}, {description.get('logical_cpus')} logical CPUs"
              + (f" ({description.get('physical_cores')} physical cores)" if description.get("physical_cores") else "")
              + f", {description.get('os')}, Linux {description.get('kernel')}",
+             source_line(meta),
              f"- Device (GPU section): {', '.join(devices) if devices else 'not measured'}. "
              + real_gpu_statement(runs),
              load_line(meta),

@@ -157,7 +157,8 @@ def main():
         shutil.rmtree(assets)
     os.makedirs(raw)
     meta = {"command": args.command_line or " ".join(shlex.quote(a) for a in sys.argv), "date": date,
-            "machine": machine.describe(), "settings": settings, "load_average_start": machine.load_average()}
+            "machine": machine.describe(), "source": machine.source_revision(ROOT), "settings": settings,
+            "load_average_start": machine.load_average()}
     say(f"machine: {meta['machine']}; load average {meta['load_average_start']}")
 
     # 1. Build.

@@ -15,6 +15,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import analysis  # noqa: E402
+import machine  # noqa: E402
 import measure_effects  # noqa: E402
 import measure_material_orders  # noqa: E402
 import measure_gpu  # noqa: E402
@@ -22,6 +23,7 @@ import plot  # noqa: E402
 import report  # noqa: E402
 
 DATA = os.path.join(HERE, "testdata")
+ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 FAKE_RENDERER = r"""#!/usr/bin/env python3
@@ -250,6 +252,17 @@ class FakeRenderer(unittest.TestCase):
                     texts.append(f.read())
             self.assertNotIn("GALLIVM_PERF", texts[0])
             self.assertIn("**GALLIVM_PERF=nopt**", texts[1])
+
+    def test_the_source_line_names_the_commit_measured(self):
+        self.assertEqual(report.source_line({}), "- Source: not recorded")
+        self.assertEqual(report.source_line({"source": {"commit": "abc1234", "modified": False}}),
+                         "- Source: commit abc1234")
+        self.assertIn("abc1234, with uncommitted changes",
+                      report.source_line({"source": {"commit": "abc1234", "modified": True}}))
+        # This checkout's own revision, as run.py records it (None where git or .git is missing).
+        revision = machine.source_revision(ROOT)
+        if revision is not None:
+            self.assertRegex(revision["commit"], r"^[0-9a-f]{7,}$")
 
     def test_the_duration_line_names_the_reason_for_a_long_run(self):
         self.assertIn("within", report.duration_line({"duration_s": 600}))
