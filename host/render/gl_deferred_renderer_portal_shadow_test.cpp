@@ -214,7 +214,7 @@ double cpu_occluded_inscattering(const Scene& scene, const VolumeSource& source,
     const double facing = glm::dot(source.front_normal, x - centre);
     if (!(facing > 0.0 || (source.two_sided && facing < 0.0))) continue;
     const double node_weight = scattering * step_length * std::exp(-medium.extinction * s) *
-                               std::exp(-medium.extinction * glm::length(x - centre));
+                               source.transmittance_at_centre(medium, x);
     double node_sum = 0, node_squares = 0;
     for (int k = 0; k < samples; ++k) {
       double pick = uniform(random) * area;

@@ -131,10 +131,11 @@ float march_phase(float x) {
 #endif
 
 // One sample of the sampled part at x for the eye ray direction d, of the polygon of `count`
-// world-space vertices (sidedness as for the SH term): s_t Omega p(w . d) F for a direction w
-// uniform in solid angle over the polygon, s_t its fan triangle's winding sign, p march_phase and
-// F the integrand's factor: V - 1 (the sh methods' residual), V (mc with shadows) or 1 (mc); 0
-// when x sees nothing of it. The caller multiplies by L(w) (world_direction = w). The shading frame of
+// world-space vertices (sidedness as for the SH term): T(|x - c|) s_t Omega p(w . d) F for a
+// direction w uniform in solid angle over the polygon, c the vertex mean (the transmittance at the
+// polygon's centre, as the SH terms'), s_t its fan triangle's winding sign, p march_phase and F
+// the integrand's factor: V - 1 (the sh methods' residual), V (mc with shadows) or 1 (mc); 0 when
+// x sees nothing of it. The caller multiplies by L(w) (world_direction = w). The shading frame of
 // the sampler has z towards the polygon's plane, so that the whole polygon is above its horizon
 // (a point off a plane sees a planar polygon inside that half-space) and the clip keeps it all.
 float sampled_inscattering(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count, bool two_sided, vec3 x,
@@ -166,6 +167,7 @@ float sampled_inscattering(vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES], int count
     weight *= shclip_mc_integrand_factor(light, light_sample.direction);
 #endif
   }
+  weight *= exp(-medium_extinction * length(x - centre));
   return shclip_is_finite(weight) ? weight : 0.0;
 }
 
@@ -179,20 +181,15 @@ uint sampled_inscattering_random_base(int source) {
   return shclip_mc_random_base(uvec3(uvec2(gl_FragCoord.xy), uint((mc_first_frame + mc_frame_index) * sources + source)));
 }
 
-// L_e T(|x - c|) times one sample of the light's sampled part at step `step`.
+// L_e times one sample of the light's sampled part at step `step`.
 vec3 light_sampled_inscattering(int light, vec3 x, vec3 direction, int step) {
   vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
   int count = min(render_lights[light].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
-  vec3 centre = vec3(0.0);
-  for (int k = 0; k < count; ++k) {
-    vertices[k] = render_lights[light].vertices[k].xyz;
-    centre += vertices[k];
-  }
-  centre /= float(max(count, 1));
+  for (int k = 0; k < count; ++k) vertices[k] = render_lights[light].vertices[k].xyz;
   vec3 world_direction;
   float weight = sampled_inscattering(vertices, count, render_lights[light].two_sided != 0, x, direction,
                                               sampled_inscattering_random_base(light), step, world_direction);
-  return render_lights[light].radiance.rgb * (exp(-medium_extinction * length(x - centre)) * weight);
+  return render_lights[light].radiance.rgb * weight;
 }
 #endif
 
@@ -268,22 +265,16 @@ vec3 portal_inscattering(int portal, vec3 x, ShclipShadingFrame frame, vec3 prod
 #endif
 
 #if defined(SHCLIP_FEATURE_PORTALS) && defined(RENDER_MARCH_SAMPLED)
-// T(|x - c_P|) L_env(w) times one sample of the portal's sampled part at step `step`.
+// L_env(w) times one sample of the portal's sampled part at step `step`.
 vec3 portal_sampled_inscattering(int portal, vec3 x, vec3 direction, int step) {
   vec3 vertices[SHCLIP_MAX_POLYGON_VERTICES];
   int count = min(render_portals[portal].vertex_count, SHCLIP_MAX_POLYGON_VERTICES);
-  vec3 centre = vec3(0.0);
-  for (int k = 0; k < count; ++k) {
-    vertices[k] = render_portals[portal].vertices[k].xyz;
-    centre += vertices[k];
-  }
-  centre /= float(max(count, 1));
+  for (int k = 0; k < count; ++k) vertices[k] = render_portals[portal].vertices[k].xyz;
   vec3 world_direction;
   float weight = sampled_inscattering(vertices, count, false, x, direction,
                                               sampled_inscattering_random_base(light_count + portal), step,
                                               world_direction);
-  return environment_radiance(render_portals[portal].environment, world_direction) *
-         (exp(-medium_extinction * length(x - centre)) * weight);
+  return environment_radiance(render_portals[portal].environment, world_direction) * weight;
 }
 #endif
 
