@@ -16,11 +16,14 @@ option(SHCLIP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHCLIP_BUILD_TOOLS "Build the shclip CLI and the table generators" ON)
 option(SHCLIP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SHCLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The compute backends of the CLI (--backend gl|vulkan) and the full GPU parity set. Off by
-# default: on the software rasterizers (llvmpipe, lavapipe) the full set's shader tiers spend many
-# minutes in LLVM (glsl/README.md), so CI runs the quick parity set (tests/parity), which is
-# always built. The renderer (host/render) is built either way.
-option(SHCLIP_BUILD_GPU_BACKENDS "Give the CLI its OpenGL/Vulkan compute backends; build the parity tests" OFF)
+# The compute backends of the CLI (--backend gl|vulkan) and the full GPU parity set (tests/parity:
+# 10,240 queries, orders 1..16; on the software rasterizers about 12 minutes of one core with
+# GALLIVM_PERF=nopt, as scripts/run-tests.sh runs it). Each part skips itself when EGL, Vulkan or
+# glslang are missing. The renderer (host/render) is built either way.
+option(SHCLIP_BUILD_GPU_BACKENDS "Give the CLI its OpenGL/Vulkan compute backends; build the parity tests" ON)
+# The stability suite's GPU columns (tests/stability, stability_gpu): opt-in, since lavapipe
+# compiles their order-16, 32-vertex shader tier for over 12 minutes even with GALLIVM_PERF=nopt.
+option(SHCLIP_BUILD_GPU_STABILITY_TESTS "Build the stability suite's OpenGL/Vulkan columns (needs SHCLIP_BUILD_GPU_BACKENDS)" OFF)
 
 if(SHCLIP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -84,7 +84,7 @@ bool thin_polygon_rule_applies(const SphericalPolygon<Real>& polygon, int order)
   }
   if (!(perimeter > 0)) return false;
   const Real width = 4 * std::fabs(solid_angle) / perimeter;
-  const Real predicted_error = Real(kThinPolygonErrorFactor) * std::numeric_limits<Real>::epsilon() / width;
+  const Real predicted_error = thin_polygon_error_factor<Real>(order) * std::numeric_limits<Real>::epsilon() / width;
   return predicted_error > thin_polygon_error_limit<Real>() && pieces <= Real(kThinPolygonMaxPieces);
 }
 

@@ -41,8 +41,10 @@ echo "== Unit and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer 
 # builds the libFuzzer targets, whose short runs (label fuzz) then run here. The GLSL-as-C++ tests
 # need GCC (-fsingle-precision-constant), so the tree leaves them out: they run in the Release tree
 # above (host/monte_carlo's 26 among them).
+# Without the CLI's GPU backends: they would run Mesa's drivers (not built with the sanitizers)
+# inside the sanitized CLI tests; the Release tree tests them.
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHCLIP_SANITIZE=ON \
-  -DSHCLIP_BUILD_BENCHMARKS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+  -DSHCLIP_BUILD_BENCHMARKS=OFF -DSHCLIP_BUILD_GPU_BACKENDS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 sanitizer_targets=$(scripts/test-targets.py build "unit|cli" build-sanitize)
 cmake --build build-sanitize --parallel "$jobs" --target $sanitizer_targets shclip-fuzz-integrators shclip-fuzz-cli
 step_done "sanitizer build"

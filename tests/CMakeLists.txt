@@ -4,7 +4,7 @@ add_subdirectory(glsl)
 add_subdirectory(stability)  # the stability suite (label stability)
 add_subdirectory(golden)     # golden images of the deferred renderer (label render)
 add_subdirectory(fuzz)       # libFuzzer targets with clang (label fuzz); the property test (unit)
-add_subdirectory(parity)      # GPU parity (label parity): the quick set always, the full set opt-in
+add_subdirectory(parity)      # GPU parity (label parity): the quick and the full set
 
 # The installed CMake package works: install into a scratch prefix, then configure, build and run a
 # small project that calls find_package(shclip) and links shclip::shclip.

@@ -11,8 +11,9 @@
 // reference (float path): 4 < (N + 4) r <= 8 with r <= 0.3 splits each fan triangle into 4
 // (level 1), and thin polygons (slivers) use the thin-polygon rule (level 2): each fan triangle
 // cut by longest-edge bisection into pieces of longest chord <= 4 / (N + 4), when the width
-// w = 4 area / perimeter predicts a boundary-formula error 8 eps / w above 1e-5 and at most 256
-// pieces are needed. The fan triangles' orientation is evaluated error-free (the C++ reference
+// w = 4 area / perimeter predicts a boundary-formula error max(8, 1.5 N) eps / w above 1e-5 (the
+// C++ float error grows with the order, and the drivers' rounding adds up to 1.5x: C++
+// thin_polygon_error_factor) and at most 256 pieces are needed. The fan triangles' orientation is evaluated error-free (the C++ reference
 // uses a wider type): a sliver's triple product would otherwise lose a factor length / width.
 #include "error_free_arithmetic.glsl"
 #include "polygon.glsl"
@@ -47,6 +48,7 @@ float shclip_polygon_radius_about_first_vertex(ShclipPolygon polygon) {
 #define SHCLIP_THIN_POLYGON_MAX_PIECES 256.0
 #define SHCLIP_THIN_POLYGON_MAX_CHORD 1.7320508075688772  // sqrt 3: a fan triangle of 120 degrees
 #define SHCLIP_THIN_POLYGON_ERROR_FACTOR 8.0
+#define SHCLIP_THIN_POLYGON_ERROR_FACTOR_PER_ORDER 1.5
 #define SHCLIP_THIN_POLYGON_ERROR_LIMIT 1e-5
 // A piece still too long when two more pending halves would not fit (see the cursor below), or
 // when its fan triangle already has 512 pieces, is integrated as it is (a bound on the cost
@@ -80,7 +82,8 @@ float shclip_thin_polygon_pieces(ShclipPolygon polygon, int order) {
     pieces += longest > 0.0 ? 2.0 * ceil(longest / piece_size) * max(1.0, ceil(height / piece_size)) : 0.0;
   }
   float width = 4.0 * abs(solid_angle) / perimeter;
-  float predicted_error = SHCLIP_THIN_POLYGON_ERROR_FACTOR * SHCLIP_FLOAT_EPSILON / width;
+  float error_factor = max(SHCLIP_THIN_POLYGON_ERROR_FACTOR, SHCLIP_THIN_POLYGON_ERROR_FACTOR_PER_ORDER * float(order));
+  float predicted_error = error_factor * SHCLIP_FLOAT_EPSILON / width;
   bool applies = !fat && perimeter > 0.0 && predicted_error > SHCLIP_THIN_POLYGON_ERROR_LIMIT &&
                  pieces <= SHCLIP_THIN_POLYGON_MAX_PIECES;
   return applies ? pieces : -1.0;

@@ -7,10 +7,12 @@
 #                      fragment shaders of both APIs: in every test run (about a minute on 2 cores
 #                      with cold caches and GALLIVM_PERF=nopt, as scripts/run-tests.sh runs it;
 #                      about 8 without); a backend that cannot start FAILS it.
-#   gpu_parity, ...    the full set (10,240 queries, orders 1..16, two tiers per backend): with
-#                      -DSHCLIP_BUILD_GPU_BACKENDS=ON only, since the CPU drivers' cold compiles take
-#                      most of an hour; a test skips when a backend cannot start and
-#                      SHCLIP_REQUIRE_GPU_BACKENDS is unset.
+#   gpu_parity         the full set (10,240 queries, orders 1..16, two tiers per backend): in every
+#                      test run of a default build (-DSHCLIP_BUILD_GPU_BACKENDS=ON); on this
+#                      project's 2-core VM, cold and with GALLIVM_PERF=nopt, 746 s of one core
+#                      (2026-12-21: OpenGL compute 93 s, fragment 82 s, Vulkan fragment 537 s of
+#                      which 475 s lavapipe's compile of the order-16 tier, ZHF 18 s); a backend that
+#                      cannot start FAILS it.
 if(NOT TARGET shclip_gpu_compute)
   message(STATUS "parity tests skipped: shclip_gpu_compute is not built")
   return()
@@ -30,11 +32,8 @@ if(NOT SHCLIP_BUILD_GPU_BACKENDS)
   return()
 endif()
 # One process for every case (the shaders are compiled once per backend and tier); the first run
-# on a machine compiles them (minutes on 2 cores), Mesa's disk cache makes later runs fast.
+# on a machine compiles them, Mesa's disk cache makes later runs fast. COST: ctest starts it first,
+# so that the other tests run beside its single-threaded compiles.
 add_test(NAME gpu_parity COMMAND gpu_parity_test --gtest_filter=GpuParity.*)
-set_tests_properties(gpu_parity PROPERTIES LABELS parity TIMEOUT 1500 ENVIRONMENT "LP_NUM_THREADS=2")
-# The queries where a CPU driver misses the target (gpu_parity_test.cpp, kParityKnownGaps), each
-# alone, the figure reached asserted.
-add_test(NAME gpu_parity_known_gap COMMAND gpu_parity_test --gtest_filter=KnownGap.*)
-set_tests_properties(gpu_parity_known_gap PROPERTIES LABELS known-gap DEPENDS gpu_parity TIMEOUT 1500
-                     ENVIRONMENT "LP_NUM_THREADS=2")
+set_tests_properties(gpu_parity PROPERTIES LABELS parity TIMEOUT 2400 COST 2000
+                     ENVIRONMENT "LP_NUM_THREADS=2;SHCLIP_REQUIRE_GPU_BACKENDS=1")

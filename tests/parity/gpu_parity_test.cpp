@@ -171,7 +171,6 @@ struct ParitySet {
   int max_order = kMaxTestOrder;
   std::vector<Case> cases;
   std::map<std::string, Outcome> outcomes;
-  bool has_known_gaps = false;  // kParityKnownGaps's query numbers refer to this set's cases
   // Run Vulkan's compute shader on a CPU driver too (the quick set's one tier: ~3 minutes on
   // lavapipe, against over 20 for a 32-vertex tier).
   bool vulkan_compute_on_cpu_drivers = false;
@@ -180,7 +179,7 @@ struct ParitySet {
 // The full set: kQueryCount cases, orders 1..16, polygons of 3 to 8 vertices (the order-8 and order-16
 // shader tiers of 8 vertices).
 ParitySet& full_set() {
-  static ParitySet set{kMaxTestOrder, make_cases(kQueryCount, kMaxTestOrder, 20240601), {}, true, false};
+  static ParitySet set{kMaxTestOrder, make_cases(kQueryCount, kMaxTestOrder, 20240601), {}, false};
   return set;
 }
 
@@ -201,28 +200,6 @@ ParitySet& quick_set() {
 
 const std::vector<Case>& legendre_cases() { return full_set().cases; }
 std::map<std::string, Outcome>& outcomes() { return full_set().outcomes; }
-
-// Queries where a CPU driver misses the 1e-5 target, with the figure reached there (llvmpipe, Mesa
-// 22.3.6, 2026-12-20). Query 7246, order 15: a thin clipped triangle (0.068 sr, radius 0.385 about
-// its first vertex, (N + 4) r = 7.3) outside the small-polygon rules, so both the C++ float route
-// and the shader take the boundary formulas: the C++ float error there is 7.4e-6, the driver's
-// float arithmetic (no fma contraction, its own rounding of the same expressions) 1.13e-5.
-// check_legendre skips them on CPU drivers; KnownGap.* asserts the figures (label known-gap).
-struct ParityKnownGap {
-  std::string backend;  // a start_backend kind; "gl" covers "gl-fragment" too
-  std::size_t query;
-  double reached;
-};
-// Vulkan's fragment shader on lavapipe (the same LLVM code generation) reaches 1.13e-5 there too.
-const std::vector<ParityKnownGap> kParityKnownGaps = {{"gl", 7246, 1.13e-5}, {"vulkan-fragment", 7246, 1.13e-5}};
-
-bool is_known_gap(const std::string& kind, const std::string& device, std::size_t query) {
-  if (!shclip::gpu::is_cpu_driver(device)) return false;
-  const std::string gap_kind = kind == "gl-fragment" ? "gl" : kind;
-  for (const ParityKnownGap& gap : kParityKnownGaps)
-    if (gap.backend == gap_kind && gap.query == query) return true;
-  return false;
-}
 
 #define START_OR_SKIP(backend, kind, method)                                                        \
   std::string start_error;                                                                          \
@@ -257,7 +234,6 @@ void check_legendre(const std::string& kind, ParitySet& set = full_set()) {
     if (!c.coefficients.empty() && c.solid_angle != 0)
       worst_coefficients = std::max(worst_coefficients, std::fabs(out.coefficient_integral[i] - c.coefficient_integral) /
                                                             (std::fabs(c.solid_angle) * c.coefficient_scale));
-    if (set.has_known_gaps && is_known_gap(kind, backend->device_description(), i)) continue;  // KnownGap.* below
     EXPECT_LE(e, 1e-5) << kind << " query " << i << " order " << c.order;
   }
   std::printf("%s Legendre float error (max |basis - ref| / |solid angle|) per order:\n", kind.c_str());
@@ -313,9 +289,7 @@ TEST(GpuParity, OpenGlFragmentShaderMatchesReferenceAndCompute) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const double e = basis_error(fragment.basis[i], cases[i].basis, cases[i].solid_angle);
     worst[cases[i].order] = std::max(worst[cases[i].order], e);
-    if (!is_known_gap("gl", backend->device_description(), i)) {
-      EXPECT_LE(e, 1e-5) << "fragment query " << i << " order " << cases[i].order;
-    }
+    EXPECT_LE(e, 1e-5) << "fragment query " << i << " order " << cases[i].order;
     if (have_compute) {
       const std::vector<float>& compute = outcomes()["gl"].basis[i];
       const std::vector<double> as_double(compute.begin(), compute.end());
@@ -413,26 +387,6 @@ TEST(VulkanBackendChoice, TheEnvironmentVariableChoosesTheStageAndACpuDriverGets
   ASSERT_NE(chosen, nullptr) << error;
   const bool fragment_chosen = chosen->device_description().find(suffix) != std::string::npos;
   EXPECT_EQ(fragment_chosen, shclip::gpu::is_cpu_driver(chosen->device_description())) << chosen->device_description();
-}
-
-// The known gaps: each query alone through its backend's compute shader (the tier's shader comes
-// from Mesa's disk cache after gpu_parity), the figure reached asserted; a change that closes a
-// gap fails here (take the query out of the list).
-TEST(KnownGap, CpuDriverParityMissesTheTargetOnTheseQueries) {
-  const std::vector<Case>& all = legendre_cases();
-  int run = 0;
-  for (const ParityKnownGap& gap : kParityKnownGaps) {
-    START_OR_SKIP(backend, gap.backend, IntegrationMethod::legendre);
-    if (!shclip::gpu::is_cpu_driver(backend->device_description())) continue;
-    ++run;
-    const Outcome out = run_cases(*backend, {all[gap.query]});
-    const double e = basis_error(out.basis[0], all[gap.query].basis, all[gap.query].solid_angle);
-    std::printf("%s query %zu (order %d): %.3g (target 1e-5; %s)\n", gap.backend.c_str(), gap.query,
-                all[gap.query].order, e, backend->device_description().c_str());
-    EXPECT_GT(e, 1e-5) << "the gap closed: " << gap.backend << " query " << gap.query;
-    EXPECT_LE(e, 2 * gap.reached) << gap.backend << " query " << gap.query;
-  }
-  if (run == 0) GTEST_SKIP() << "no backend on a CPU driver here";
 }
 
 }  // namespace

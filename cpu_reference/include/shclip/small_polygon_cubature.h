@@ -23,8 +23,9 @@
 // bound above (its radius about any corner is at most its longest edge), so the error is that
 // rule's (~1e-15 double, ~5e-7 float), and a thin triangle of length L needs only ~2 L (N + 4) /
 // threshold pieces (strips across it, not a grid). It is used when the polygon's width
-// w = 4 area / perimeter predicts a boundary-formula error 8 eps / w above 1e-12 (double) or 1e-5
-// (float), i.e. w below 1.8e-3 or 0.095 rad, every fan triangle spans at most 120 degrees (so its
+// w = 4 area / perimeter predicts a boundary-formula error f eps / w above 1e-12 (double) or 1e-5
+// (float), f = thin_polygon_error_factor(N) (below), i.e. w below 1.8e-3 rad in double, and in
+// float below 0.095 rad up to order 5 and 0.018 N rad above (0.29 rad at order 16), every fan triangle spans at most 120 degrees (so its
 // planar triangle stays away from the centre and the projection is well conditioned), and the
 // pieces it needs number at most kThinPolygonMaxPieces (else the boundary formulas are used, with
 // that predicted error).
@@ -57,8 +58,20 @@ inline constexpr int kThinPolygonLevel = 2;
 inline constexpr int kThinPolygonMaxPieces = 256;
 // The longest chord a fan triangle may have for the rule (sqrt 3: 120 degrees).
 inline constexpr double kThinPolygonMaxChord = 1.7320508075688772;
-// The boundary formulas' relative error predicted from the width w: kThinPolygonErrorFactor * eps / w.
+// The boundary formulas' relative error predicted from the width w at order N:
+// thin_polygon_error_factor(N) * eps / w. The factor is 8 in double. In float it is max(8, 1.5 N):
+// the C++ float error grows with the order (max over random polygons of error * w / eps: ~8 up to
+// order 12, then about 0.9 N, e.g. 14 at order 15 and 22 at order 24:
+// polygon_integrator_test's ThinPolygonErrorFactorBoundsTheFloatBoundaryFormulas prints it), and the
+// GPU drivers' float rounding of the same expressions adds up to 1.5x (query 7246 of the GPU parity
+// set, order 15: 7.4e-6 in C++, 1.13e-5 on llvmpipe and lavapipe).
 inline constexpr double kThinPolygonErrorFactor = 8;
+inline constexpr double kThinPolygonErrorFactorPerOrder = 1.5;
+template <typename Real>
+constexpr Real thin_polygon_error_factor(int order) {
+  if (sizeof(Real) >= sizeof(double)) return Real(kThinPolygonErrorFactor);
+  return Real(std::max(kThinPolygonErrorFactor, kThinPolygonErrorFactorPerOrder * order));
+}
 // The predicted boundary-formula error above which a thin polygon uses the rule: 1e-12 in double
 // (the stability target is 1e-10), 1e-5 in float (the target is 1e-4).
 template <typename Real>

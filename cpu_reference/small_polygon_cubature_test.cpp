@@ -1,0 +1,154 @@
+// The switch between the boundary formulas and the small- and thin-polygon rules, in float: the
+// route it picks must leave the GPU drivers room for their own rounding. (The rules' accuracy on
+// hard cases is tests/stability's; the accuracy study checks the targets on its own set.)
+#include "shclip/small_polygon_cubature.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "shclip/horizon_clipping.h"
+#include "shclip/polygon_integrator.h"
+#include "shclip/solid_angle.h"
+#include "shclip/spherical_harmonics.h"
+#include "testing/random_polygons.h"
+
+namespace shclip {
+namespace {
+
+TEST(SmallPolygonCubature, ThinPolygonErrorFactorGrowsWithTheOrderInFloatOnly) {
+  for (int order = 1; order <= 40; ++order) {
+    EXPECT_EQ(thin_polygon_error_factor<double>(order), 8.0) << order;
+    EXPECT_EQ(thin_polygon_error_factor<float>(order), std::max(8.0f, 1.5f * order)) << order;
+  }
+}
+
+// The width the thin-polygon rule predicts the boundary formulas' error from: 4 |Omega| / perimeter.
+double polygon_width(const SphericalPolygon<double>& polygon) {
+  double perimeter = 0;
+  for (int i = 0; i < polygon.size; ++i) perimeter += length(normalize(polygon.next(i)) - normalize(polygon[i]));
+  return 4 * std::fabs(polygon_solid_angle(polygon)) / perimeter;
+}
+
+// Random float-exact polygons as the GPU parity set draws them (3 to 8 vertices, ~1e-6 sr to above
+// 2 pi, a third clipped by a plane near their centre), orders 1..24 in turn. Per order: the worst
+// error of the route the switch picks (max |basis - reference| / |Omega|, reference in double), and
+// over the polygons left to the boundary formulas the worst error * w / eps, the quantity
+// thin_polygon_error_factor predicts.
+struct FloatRouteStudy {
+  static constexpr int kPolygons = 24000, kMaxOrder = 24;
+  std::vector<double> worst = std::vector<double>(kMaxOrder + 1, 0.0);
+  std::vector<double> worst_boundary_ratio = std::vector<double>(kMaxOrder + 1, 0.0);
+  std::vector<int> worst_level = std::vector<int>(kMaxOrder + 1, 0);
+  std::vector<double> worst_centre_z = std::vector<double>(kMaxOrder + 1, 0.0);  // its vertex mean's z
+  std::vector<int> thin_rule = std::vector<int>(kMaxOrder + 1, 0), boundary = std::vector<int>(kMaxOrder + 1, 0);
+};
+
+FloatRouteStudy run_float_route_study() {
+  FloatRouteStudy study;
+  testing::SplitMix64 random(20261222);
+  for (int i = 0; i < FloatRouteStudy::kPolygons; ++i) {
+    const testing::TestPolygon test_polygon = testing::random_test_polygon(random, true);
+    const int order = 1 + i % FloatRouteStudy::kMaxOrder;
+    std::vector<Vector3<double>> vertices_double;
+    std::vector<Vector3<float>> vertices_float;
+    for (const Vector3<double>& v : test_polygon.vertices) {
+      vertices_double.push_back(v);
+      vertices_float.emplace_back(float(v.x), float(v.y), float(v.z));
+    }
+    SphericalPolygon<double> polygon_double = make_spherical_polygon<double>(vertices_double);
+    SphericalPolygon<float> polygon_float = make_spherical_polygon<float>(vertices_float);
+    if (i % 3 == 1 && test_polygon.kind != "crown") {
+      const Vector3<float> normal(normalize(test_polygon.fan_apex + 0.8 * testing::random_unit_vector(random)));
+      polygon_double = clip_polygon_to_hemisphere(polygon_double, Vector3<double>(normal));
+      polygon_float = clip_polygon_to_hemisphere(polygon_float, normal);
+    }
+    if (polygon_double.empty() || polygon_float.empty()) continue;
+    const int count = order * order;
+    std::vector<double> reference(count);
+    std::vector<float> value(count);
+    project_polygon_onto_spherical_harmonics<double>(polygon_double, order, reference.data());
+    project_polygon_onto_spherical_harmonics<float>(polygon_float, order, value.data());
+    double error = 0;
+    for (int k = 0; k < count; ++k) error = std::max(error, std::fabs(value[k] - reference[k]));
+    error /= std::fabs(polygon_solid_angle(polygon_double));
+    const int level = small_polygon_subdivision_level(polygon_float, order);
+    if (error > study.worst[order]) {
+      study.worst[order] = error;
+      study.worst_level[order] = level;
+      Vector3<double> centre(0, 0, 0);
+      for (const Vector3<double>& v : test_polygon.vertices) centre = centre + v;
+      study.worst_centre_z[order] = normalize(centre).z;
+    }
+    study.thin_rule[order] += level == kThinPolygonLevel;
+    if (level < 0) {
+      ++study.boundary[order];
+      study.worst_boundary_ratio[order] =
+          std::max(study.worst_boundary_ratio[order],
+                   error * polygon_width(polygon_double) / std::numeric_limits<float>::epsilon());
+    }
+  }
+  std::printf("order  worst error  (its route, centre z)  boundary polygons  worst error * w / eps  factor  "
+              "thin-rule polygons\n");
+  for (int order = 1; order <= FloatRouteStudy::kMaxOrder; ++order)
+    std::printf("%5d  %11.3g  %11d %9.4f  %17d  %21.2f  %6.1f  %18d\n", order, study.worst[order], study.worst_level[order],
+                study.worst_centre_z[order], study.boundary[order], study.worst_boundary_ratio[order], thin_polygon_error_factor<float>(order),
+                study.thin_rule[order]);
+  std::printf("(route: small_polygon_subdivision_level, -1 the boundary formulas)\n");
+  return study;
+}
+
+const FloatRouteStudy& float_route_study() {
+  static const FloatRouteStudy study = run_float_route_study();
+  return study;
+}
+
+// The GPU drivers round the same expressions their own way, up to 1.5x the C++ float error (GPU
+// parity query 7246, before the factor grew with the order: 7.4e-6 in C++, 1.13e-5 on llvmpipe and
+// lavapipe), so up to order 16 (the GPU parity set's orders, target 1e-5) the C++ float error must
+// stay below 1e-5 / 1.5.
+TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
+  constexpr int kParityMaxOrder = 16;
+  constexpr double kParityTarget = 1e-5, kDriverRounding = 1.5;
+  const FloatRouteStudy& study = float_route_study();
+  for (int order = 1; order <= kParityMaxOrder; ++order)
+    EXPECT_LE(study.worst[order], kParityTarget / kDriverRounding) << "order " << order;
+}
+
+// Known gap (label known-gap): the core's float target, 1e-5 up to order 20 (README, "Accuracy";
+// met on the accuracy study's 1000 polygons), is missed on this larger set at order 20: 1.14e-5, on
+// a 5e-5 sr polygon near the pole that the small-polygon rule integrates. The rule's error there is
+// the float SH evaluation's (printed below): its forward recurrence loses ~l^2 eps near the poles,
+// and the rule's result inherits it. Orders 17..19 meet it (8.2e-6 at 19); above 20 float has no
+// target.
+TEST(FloatTargetKnownGap, Order20MissesTheFloatTargetOnSmallPolygonsNearThePoles) {
+  constexpr double kTarget = 1e-5, kReached = 1.14e-5;
+  const FloatRouteStudy& study = float_route_study();
+  // The float SH evaluation at order 20 against double on the same float directions, by |z|.
+  constexpr int kOrder = 20, kDirections = 100000;
+  testing::SplitMix64 random(20);
+  double worst_near_poles = 0, worst_elsewhere = 0;
+  std::vector<double> value_double(kOrder * kOrder);
+  std::vector<float> value_float(kOrder * kOrder);
+  for (int i = 0; i < kDirections; ++i) {
+    const Vector3<float> direction(testing::random_unit_vector(random));
+    evaluate_spherical_harmonics(kOrder, Vector3<double>(direction), value_double.data());
+    evaluate_spherical_harmonics(kOrder, direction, value_float.data());
+    double error = 0;
+    for (int k = 0; k < kOrder * kOrder; ++k) error = std::max(error, std::fabs(value_float[k] - value_double[k]));
+    double& worst = std::fabs(direction.z) > 0.9f ? worst_near_poles : worst_elsewhere;
+    worst = std::max(worst, error);
+  }
+  std::printf("float SH evaluation at order %d, max |y_float - y_double| over %d directions: %.3g where |z| > 0.9, "
+              "%.3g elsewhere\n", kOrder, kDirections, worst_near_poles, worst_elsewhere);
+  for (int order = 17; order <= 19; ++order) EXPECT_LE(study.worst[order], kTarget) << "order " << order;
+  EXPECT_GT(study.worst[20], kTarget) << "the gap closed at order 20";
+  EXPECT_LE(study.worst[20], 2 * kReached);
+}
+
+}  // namespace
+}  // namespace shclip
