@@ -89,9 +89,11 @@ Options (also as --option=value):
                             vertices, run 4096 queries per dispatch and validate input on the
                             host exactly like the cpu backend, so error lines are the same.
                             Shaders are compiled on first use per tier (orders 8, 16, 24 x 8 or
-                            32 vertices); software drivers (llvmpipe, lavapipe) take tens of
-                            seconds per tier the first time (Mesa keeps a disk cache). A
-                            backend that cannot start says why on stderr (exit 2).
+                            32 vertices). Software drivers take long the first time (Mesa
+                            keeps a disk cache); with GALLIVM_PERF=nopt, measured on 2 cores:
+                            llvmpipe ~18 s per tier, lavapipe 14 s for the order-8 tier and
+                            ~8 minutes for the order-16 one; without nopt ~8x longer (order 8).
+                            A backend that cannot start says why on stderr (exit 2).
   -h, --help                Show this help and exit.
 
 Query, one JSON object per line:
