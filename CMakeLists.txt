@@ -22,7 +22,8 @@ option(SHCLIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # glslang are missing. The renderer (host/render) is built either way.
 option(SHCLIP_BUILD_GPU_BACKENDS "Give the CLI its OpenGL/Vulkan compute backends; build the parity tests" ON)
 # The stability suite's GPU columns (tests/stability, stability_gpu): opt-in, since lavapipe
-# compiles their order-16, 32-vertex shader tier for over 12 minutes even with GALLIVM_PERF=nopt.
+# compiles their order-16, 32-vertex shader tiers for about 8 minutes each even with
+# GALLIVM_PERF=nopt (docs/stability.md).
 option(SHCLIP_BUILD_GPU_STABILITY_TESTS "Build the stability suite's OpenGL/Vulkan columns (needs SHCLIP_BUILD_GPU_BACKENDS)" OFF)
 
 if(SHCLIP_SANITIZE)
