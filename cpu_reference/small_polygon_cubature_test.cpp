@@ -36,13 +36,15 @@ double polygon_width(const SphericalPolygon<double>& polygon) {
 
 // Random float-exact polygons as the GPU parity set draws them (3 to 8 vertices, ~1e-6 sr to above
 // 2 pi, a third clipped by a plane near their centre), orders 1..24 in turn. Per order: the worst
-// error of the route the switch picks (max |basis - reference| / |Omega|, reference in double), and
-// over the polygons left to the boundary formulas the worst error * w / eps, the quantity
-// thin_polygon_error_factor predicts.
+// error of the route the switch picks (max |basis - reference| / |Omega|, reference in double); the
+// worst error * w / eps of the boundary formulas alone over the polygons the thin-polygon rule's
+// switch decides on (those the small-polygon rule's levels 0 and 1 do not take), the quantity
+// thin_polygon_error_factor predicts; and the same over the polygons the switch leaves to them.
 struct FloatRouteStudy {
   static constexpr int kPolygons = 24000, kMaxOrder = 24;
   std::vector<double> worst = std::vector<double>(kMaxOrder + 1, 0.0);
   std::vector<double> worst_boundary_ratio = std::vector<double>(kMaxOrder + 1, 0.0);
+  std::vector<double> worst_boundary_formulas_ratio = std::vector<double>(kMaxOrder + 1, 0.0);  // levels -1 and 2
   std::vector<int> worst_level = std::vector<int>(kMaxOrder + 1, 0);
   std::vector<double> worst_centre_z = std::vector<double>(kMaxOrder + 1, 0.0);  // its vertex mean's z
   std::vector<int> thin_rule = std::vector<int>(kMaxOrder + 1, 0), boundary = std::vector<int>(kMaxOrder + 1, 0);
@@ -75,8 +77,20 @@ FloatRouteStudy run_float_route_study() {
     project_polygon_onto_spherical_harmonics<float>(polygon_float, order, value.data());
     double error = 0;
     for (int k = 0; k < count; ++k) error = std::max(error, std::fabs(value[k] - reference[k]));
-    error /= std::fabs(polygon_solid_angle(polygon_double));
+    const double solid_angle = std::fabs(polygon_solid_angle(polygon_double));
+    error /= solid_angle;
+    const double width = polygon_width(polygon_double);
     const int level = small_polygon_subdivision_level(polygon_float, order);
+    if (level < 0 || level == kThinPolygonLevel) {
+      std::vector<float> boundary_formulas(count);
+      project_polygon_by_boundary_formulas<float>(polygon_float, order, boundary_formulas.data(), IntegrationMethod::legendre);
+      double boundary_formulas_error = 0;
+      for (int k = 0; k < count; ++k)
+        boundary_formulas_error = std::max(boundary_formulas_error, std::fabs(boundary_formulas[k] - reference[k]));
+      study.worst_boundary_formulas_ratio[order] =
+          std::max(study.worst_boundary_formulas_ratio[order],
+                   boundary_formulas_error / solid_angle * width / std::numeric_limits<float>::epsilon());
+    }
     if (error > study.worst[order]) {
       study.worst[order] = error;
       study.worst_level[order] = level;
@@ -88,15 +102,15 @@ FloatRouteStudy run_float_route_study() {
     if (level < 0) {
       ++study.boundary[order];
       study.worst_boundary_ratio[order] =
-          std::max(study.worst_boundary_ratio[order],
-                   error * polygon_width(polygon_double) / std::numeric_limits<float>::epsilon());
+          std::max(study.worst_boundary_ratio[order], error * width / std::numeric_limits<float>::epsilon());
     }
   }
-  std::printf("order  worst error  (its route, centre z)  boundary polygons  worst error * w / eps  factor  "
-              "thin-rule polygons\n");
+  std::printf("order  worst error  (its route, centre z)  boundary formulas, levels -1 and 2: worst error * w / eps  factor  "
+              "boundary polygons  their worst error * w / eps  thin-rule polygons\n");
   for (int order = 1; order <= FloatRouteStudy::kMaxOrder; ++order)
-    std::printf("%5d  %11.3g  %11d %9.4f  %17d  %21.2f  %6.1f  %18d\n", order, study.worst[order], study.worst_level[order],
-                study.worst_centre_z[order], study.boundary[order], study.worst_boundary_ratio[order], thin_polygon_error_factor<float>(order),
+    std::printf("%5d  %11.3g  %11d %9.4f  %56.2f  %6.1f  %17d  %27.2f  %18d\n", order, study.worst[order],
+                study.worst_level[order], study.worst_centre_z[order], study.worst_boundary_formulas_ratio[order],
+                thin_polygon_error_factor<float>(order), study.boundary[order], study.worst_boundary_ratio[order],
                 study.thin_rule[order]);
   std::printf("(route: small_polygon_subdivision_level, -1 the boundary formulas)\n");
   return study;
@@ -111,12 +125,16 @@ const FloatRouteStudy& float_route_study() {
 // parity query 7246, before the factor grew with the order: 7.4e-6 in C++, 1.13e-5 on llvmpipe and
 // lavapipe), so up to order 16 (the GPU parity set's orders, target 1e-5) the C++ float error must
 // stay below 1e-5 / 1.5.
+// The prediction itself: at every order the factor is at least the measured worst error * w / eps
+// of the boundary formulas on the polygons the switch decides on (a fixed 8 fails from order 16 on).
 TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
   constexpr int kParityMaxOrder = 16;
   constexpr double kParityTarget = 1e-5, kDriverRounding = 1.5;
   const FloatRouteStudy& study = float_route_study();
   for (int order = 1; order <= kParityMaxOrder; ++order)
     EXPECT_LE(study.worst[order], kParityTarget / kDriverRounding) << "order " << order;
+  for (int order = 1; order <= FloatRouteStudy::kMaxOrder; ++order)
+    EXPECT_LE(study.worst_boundary_formulas_ratio[order], thin_polygon_error_factor<float>(order)) << "order " << order;
 }
 
 // Known gap (label known-gap): the core's float target, 1e-5 up to order 20 (README, "Accuracy";

@@ -60,11 +60,11 @@ inline constexpr int kThinPolygonMaxPieces = 256;
 inline constexpr double kThinPolygonMaxChord = 1.7320508075688772;
 // The boundary formulas' relative error predicted from the width w at order N:
 // thin_polygon_error_factor(N) * eps / w. The factor is 8 in double. In float it is max(8, 1.5 N):
-// the C++ float error grows with the order (max over random polygons of error * w / eps: ~8 up to
-// order 12, then about 0.9 N, e.g. 14 at order 15 and 22 at order 24:
-// polygon_integrator_test's ThinPolygonErrorFactorBoundsTheFloatBoundaryFormulas prints it), and the
-// GPU drivers' float rounding of the same expressions adds up to 1.5x (query 7246 of the GPU parity
-// set, order 15: 7.4e-6 in C++, 1.13e-5 on llvmpipe and lavapipe).
+// the C++ float error grows with the order (max of error * w / eps over 24,000 random polygons that
+// levels 0 and 1 do not take: at most 8.7 up to order 15, then 15 at orders 16 and 18, 26 at 20;
+// small_polygon_cubature_test's FloatRouteLeavesRoomForTheDriversRounding prints it and checks the
+// factor against it), and the GPU drivers' float rounding of the same expressions adds up to 1.5x
+// (query 7246 of the GPU parity set, order 15: 7.4e-6 in C++, 1.13e-5 on llvmpipe and lavapipe).
 inline constexpr double kThinPolygonErrorFactor = 8;
 inline constexpr double kThinPolygonErrorFactorPerOrder = 1.5;
 template <typename Real>
