@@ -126,7 +126,8 @@ const FloatRouteStudy& float_route_study() {
 // lavapipe), so up to order 16 (the GPU parity set's orders, target 1e-5) the C++ float error must
 // stay below 1e-5 / 1.5.
 // The prediction itself: at every order the factor is at least the measured worst error * w / eps
-// of the boundary formulas on the polygons the switch decides on (a fixed 8 fails from order 16 on).
+// of the boundary formulas on the polygons the switch decides on (a fixed 8 fails at orders 11, 14
+// and 16 to 23).
 TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
   constexpr int kParityMaxOrder = 16;
   constexpr double kParityTarget = 1e-5, kDriverRounding = 1.5;
