@@ -47,6 +47,7 @@ struct FloatRouteStudy {
   std::vector<double> worst_boundary_formulas_ratio = std::vector<double>(kMaxOrder + 1, 0.0);  // levels -1 and 2
   std::vector<int> worst_level = std::vector<int>(kMaxOrder + 1, 0);
   std::vector<double> worst_centre_z = std::vector<double>(kMaxOrder + 1, 0.0);  // its vertex mean's z
+  std::vector<double> worst_solid_angle = std::vector<double>(kMaxOrder + 1, 0.0);  // its |Omega|
   std::vector<int> thin_rule = std::vector<int>(kMaxOrder + 1, 0), boundary = std::vector<int>(kMaxOrder + 1, 0);
 };
 
@@ -94,6 +95,7 @@ FloatRouteStudy run_float_route_study() {
     if (error > study.worst[order]) {
       study.worst[order] = error;
       study.worst_level[order] = level;
+      study.worst_solid_angle[order] = solid_angle;
       Vector3<double> centre(0, 0, 0);
       for (const Vector3<double>& v : test_polygon.vertices) centre = centre + v;
       study.worst_centre_z[order] = normalize(centre).z;
@@ -105,11 +107,12 @@ FloatRouteStudy run_float_route_study() {
           std::max(study.worst_boundary_ratio[order], error * width / std::numeric_limits<float>::epsilon());
     }
   }
-  std::printf("order  worst error  (its route, centre z)  boundary formulas, levels -1 and 2: worst error * w / eps  factor  "
+  std::printf("order  worst error  (its route, centre z, sr)  boundary formulas, levels -1 and 2: worst error * w / eps  factor  "
               "boundary polygons  their worst error * w / eps  thin-rule polygons\n");
   for (int order = 1; order <= FloatRouteStudy::kMaxOrder; ++order)
-    std::printf("%5d  %11.3g  %11d %9.4f  %56.2f  %6.1f  %17d  %27.2f  %18d\n", order, study.worst[order],
-                study.worst_level[order], study.worst_centre_z[order], study.worst_boundary_formulas_ratio[order],
+    std::printf("%5d  %11.3g  %11d %9.4f %9.2e  %56.2f  %6.1f  %17d  %27.2f  %18d\n", order, study.worst[order],
+                study.worst_level[order], study.worst_centre_z[order], study.worst_solid_angle[order],
+                study.worst_boundary_formulas_ratio[order],
                 thin_polygon_error_factor<float>(order), study.boundary[order], study.worst_boundary_ratio[order],
                 study.thin_rule[order]);
   std::printf("(route: small_polygon_subdivision_level, -1 the boundary formulas)\n");
@@ -141,7 +144,7 @@ TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
 // Known gap (label known-gap): the core's float target, 1e-5 up to order 20 (README, "Accuracy";
 // met on the accuracy study's 1000 polygons), is missed on this larger set at order 20: 1.14e-5, on
 // a 5e-5 sr polygon near the pole that the small-polygon rule integrates. The rule's error there is
-// the float SH evaluation's (printed below): its forward recurrence loses ~l^2 eps near the poles,
+// the float SH evaluation's (printed below): its forward recurrence loses precision near the poles,
 // and the rule's result inherits it. Orders 17..19 meet it (8.2e-6 at 19); above 20 float has no
 // target.
 TEST(FloatTargetKnownGap, Order20MissesTheFloatTargetOnSmallPolygonsNearThePoles) {
