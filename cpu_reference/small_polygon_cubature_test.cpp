@@ -23,7 +23,7 @@ namespace {
 TEST(SmallPolygonCubature, ThinPolygonErrorFactorGrowsWithTheOrderInFloatOnly) {
   for (int order = 1; order <= 40; ++order) {
     EXPECT_EQ(thin_polygon_error_factor<double>(order), 8.0) << order;
-    EXPECT_EQ(thin_polygon_error_factor<float>(order), std::max(8.0f, 1.5f * order)) << order;
+    EXPECT_EQ(thin_polygon_error_factor<float>(order), std::max(10.0f, 1.5f * order)) << order;
   }
 }
 
@@ -129,8 +129,10 @@ const FloatRouteStudy& float_route_study() {
 // lavapipe), so up to order 16 (the GPU parity set's orders, target 1e-5) the C++ float error must
 // stay below 1e-5 / 1.5.
 // The prediction itself: at every order the factor is at least the measured worst error * w / eps
-// of the boundary formulas on the polygons the switch decides on (a fixed 8 fails at orders 11, 14
-// and 16 to 23).
+// of the boundary formulas on the polygons the switch decides on. The figure depends on whether
+// the kernels fuse multiply-adds, so both test trees check it: the Release tree (GCC, the
+// x86-64-v3 clone with FMA on this VM) and the sanitizer tree (Clang, no FMA). A fixed 8 fails at
+// orders 11, 14 and 16 to 23 with FMA; max(8, 1.5 N) failed at order 4 without FMA (8.04).
 TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
   constexpr int kParityMaxOrder = 16;
   constexpr double kParityTarget = 1e-5, kDriverRounding = 1.5;
@@ -154,19 +156,33 @@ TEST(FloatTargetKnownGap, Order20MissesTheFloatTargetOnSmallPolygonsNearThePoles
   constexpr int kOrder = 20, kDirections = 100000;
   testing::SplitMix64 random(20);
   double worst_near_poles = 0, worst_elsewhere = 0;
+  std::vector<double> worst_near_poles_by_m(kOrder, 0.0);  // by |m|
   std::vector<double> value_double(kOrder * kOrder);
   std::vector<float> value_float(kOrder * kOrder);
   for (int i = 0; i < kDirections; ++i) {
     const Vector3<float> direction(testing::random_unit_vector(random));
     evaluate_spherical_harmonics(kOrder, Vector3<double>(direction), value_double.data());
     evaluate_spherical_harmonics(kOrder, direction, value_float.data());
+    const bool near_poles = std::fabs(direction.z) > 0.9f;
     double error = 0;
-    for (int k = 0; k < kOrder * kOrder; ++k) error = std::max(error, std::fabs(value_float[k] - value_double[k]));
-    double& worst = std::fabs(direction.z) > 0.9f ? worst_near_poles : worst_elsewhere;
+    for (int l = 0; l < kOrder; ++l)
+      for (int m = -l; m <= l; ++m) {
+        const int k = spherical_harmonic_index(l, m);
+        const double error_lm = std::fabs(value_float[k] - value_double[k]);
+        error = std::max(error, error_lm);
+        if (near_poles) worst_near_poles_by_m[std::abs(m)] = std::max(worst_near_poles_by_m[std::abs(m)], error_lm);
+      }
+    double& worst = near_poles ? worst_near_poles : worst_elsewhere;
     worst = std::max(worst, error);
   }
   std::printf("float SH evaluation at order %d, max |y_float - y_double| over %d directions: %.3g where |z| > 0.9, "
               "%.3g elsewhere\n", kOrder, kDirections, worst_near_poles, worst_elsewhere);
+  // Why near the poles: at z = +-1 the m = 0 recurrence in l (spherical_harmonics.cpp) has the
+  // constant and the harmonic number H_l as its two solutions, so a rounding error made at band k
+  // grows ~k log(l / k) by band l, ~l^2 eps in all (elsewhere the second solution oscillates,
+  // ~l eps). The low |m| suffer most.
+  std::printf("where |z| > 0.9, by |m| = 0, 1, 2, 3: %.3g, %.3g, %.3g, %.3g\n", worst_near_poles_by_m[0],
+              worst_near_poles_by_m[1], worst_near_poles_by_m[2], worst_near_poles_by_m[3]);
   for (int order = 17; order <= 19; ++order) EXPECT_LE(study.worst[order], kTarget) << "order " << order;
   EXPECT_GT(study.worst[20], kTarget) << "the gap closed at order 20";
   EXPECT_LE(study.worst[20], 2 * kReached);

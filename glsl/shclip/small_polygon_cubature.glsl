@@ -11,7 +11,7 @@
 // reference (float path): 4 < (N + 4) r <= 8 with r <= 0.3 splits each fan triangle into 4
 // (level 1), and thin polygons (slivers) use the thin-polygon rule (level 2): each fan triangle
 // cut by longest-edge bisection into pieces of longest chord <= 4 / (N + 4), when the width
-// w = 4 area / perimeter predicts a boundary-formula error max(8, 1.5 N) eps / w above 1e-5 (the
+// w = 4 area / perimeter predicts a boundary-formula error max(10, 1.5 N) eps / w above 1e-5 (the
 // C++ float error grows with the order, and the drivers' rounding adds up to 1.5x: C++
 // thin_polygon_error_factor) and at most 256 pieces are needed. The fan triangles' orientation is evaluated error-free (the C++ reference
 // uses a wider type): a sliver's triple product would otherwise lose a factor length / width.
@@ -47,7 +47,7 @@ float shclip_polygon_radius_about_first_vertex(ShclipPolygon polygon) {
 #define SHCLIP_THIN_POLYGON_LEVEL 2
 #define SHCLIP_THIN_POLYGON_MAX_PIECES 256.0
 #define SHCLIP_THIN_POLYGON_MAX_CHORD 1.7320508075688772  // sqrt 3: a fan triangle of 120 degrees
-#define SHCLIP_THIN_POLYGON_ERROR_FACTOR 8.0
+#define SHCLIP_THIN_POLYGON_ERROR_FACTOR 10.0
 #define SHCLIP_THIN_POLYGON_ERROR_FACTOR_PER_ORDER 1.5
 #define SHCLIP_THIN_POLYGON_ERROR_LIMIT 1e-5
 // A piece still too long when two more pending halves would not fit (see the cursor below), or

@@ -25,8 +25,9 @@
 // threshold pieces (strips across it, not a grid). It is used when the polygon's width
 // w = 4 area / perimeter predicts a boundary-formula error f eps / w above 1e-12 (double) or 1e-5
 // (float), f = thin_polygon_error_factor(N) (below), i.e. w below 1.8e-3 rad in double, and in
-// float below 0.095 rad up to order 5 and 0.018 N rad above (0.29 rad at order 16), every fan triangle spans at most 120 degrees (so its
-// planar triangle stays away from the centre and the projection is well conditioned), and the
+// float below 0.12 rad up to order 6 and 0.018 N rad above (0.29 rad at order 16), every fan
+// triangle spans at most 120 degrees (so its planar triangle stays away from the centre and the
+// projection is well conditioned), and the
 // pieces it needs number at most kThinPolygonMaxPieces (else the boundary formulas are used, with
 // that predicted error).
 #pragma once
@@ -59,18 +60,22 @@ inline constexpr int kThinPolygonMaxPieces = 256;
 // The longest chord a fan triangle may have for the rule (sqrt 3: 120 degrees).
 inline constexpr double kThinPolygonMaxChord = 1.7320508075688772;
 // The boundary formulas' relative error predicted from the width w at order N:
-// thin_polygon_error_factor(N) * eps / w. The factor is 8 in double. In float it is max(8, 1.5 N):
-// the C++ float error grows with the order (max of error * w / eps over 24,000 random polygons that
-// levels 0 and 1 do not take: at most 8.7 up to order 15, then 15 at orders 16 and 18, 26 at 20;
-// small_polygon_cubature_test's FloatRouteLeavesRoomForTheDriversRounding prints it and checks the
-// factor against it), and the GPU drivers' float rounding of the same expressions adds up to 1.5x
-// (query 7246 of the GPU parity set, order 15: 7.4e-6 in C++, 1.13e-5 on llvmpipe and lavapipe).
+// thin_polygon_error_factor(N) * eps / w. The factor is 8 in double. In float it is max(10, 1.5 N):
+// the float error grows with the order and depends on whether the kernels fuse multiply-adds
+// (max of error * w / eps over 24,000 random polygons that levels 0 and 1 do not take, without FMA
+// (Clang, or the "default" clone on a CPU without AVX2 + FMA; zonal_integrals.h): 8.1 up to order
+// 6, 12 at order 14, 15 at 16, 20 at 20; with FMA (GCC's x86-64-v3 clone): at most 7.3 up to order
+// 6, 8.7 up to 15, 15 at 16 and 18, 26 at 20; small_polygon_cubature_test's
+// FloatRouteLeavesRoomForTheDriversRounding prints it and checks the factor against it, in both
+// test trees), and the GPU drivers' float rounding of the same expressions adds up to 1.5x (query
+// 7246 of the GPU parity set, order 15: 7.4e-6 in C++, 1.13e-5 on llvmpipe and lavapipe).
 inline constexpr double kThinPolygonErrorFactor = 8;
+inline constexpr double kThinPolygonErrorFactorFloatMinimum = 10;
 inline constexpr double kThinPolygonErrorFactorPerOrder = 1.5;
 template <typename Real>
 constexpr Real thin_polygon_error_factor(int order) {
   if (sizeof(Real) >= sizeof(double)) return Real(kThinPolygonErrorFactor);
-  return Real(std::max(kThinPolygonErrorFactor, kThinPolygonErrorFactorPerOrder * order));
+  return Real(std::max(kThinPolygonErrorFactorFloatMinimum, kThinPolygonErrorFactorPerOrder * order));
 }
 // The predicted boundary-formula error above which a thin polygon uses the rule: 1e-12 in double
 // (the stability target is 1e-10), 1e-5 in float (the target is 1e-4).

@@ -15,9 +15,11 @@
 
 #include "shclip/spherical_polygon.h"
 
-// The per-lobe loops vectorise; on x86-64 the kernels are also compiled for AVX2 + FMA and the
-// best version is picked at load time (GCC/Clang function multi-versioning), so one binary runs on
-// every x86-64 CPU and uses the wide units where they exist.
+// The per-lobe loops vectorise; with GCC on x86-64 the kernels are also compiled for AVX2 + FMA
+// and the best version is picked at load time (function multi-versioning), so one binary runs on
+// every x86-64 CPU and uses the wide units where they exist. Clang and sanitizer builds compile one
+// baseline version. The fused multiply-adds change the float rounding: the thin-polygon rule's
+// error prediction (small_polygon_cubature.h) is measured with and without them.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define SHCLIP_VECTORIZED_KERNEL __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
