@@ -57,15 +57,12 @@ if(SHCLIP_BUILD_TESTS)
   endforeach()
   # The Arvo tests take their ground truth from testing/baseline_references.h.
   target_link_libraries(arvo_phong_test PRIVATE shclip_testing)
-  # The small-polygon switch's float study draws random_polygons.h's polygons; its known gap (the
-  # float target at order 20) runs alone, labelled known-gap.
+  # The small-polygon switch's float study draws random_polygons.h's polygons.
   add_executable(small_polygon_cubature_test small_polygon_cubature_test.cpp)
   target_link_libraries(small_polygon_cubature_test PRIVATE shclip_testing GTest::gtest_main)
-  gtest_discover_tests(small_polygon_cubature_test TEST_FILTER "-FloatTargetKnownGap.*"
-                       PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-  add_test(NAME small_polygon_float_known_gap
-           COMMAND small_polygon_cubature_test --gtest_filter=FloatTargetKnownGap.*)
-  set_tests_properties(small_polygon_float_known_gap PROPERTIES LABELS known-gap TIMEOUT 120)
+  gtest_discover_tests(small_polygon_cubature_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # The SH evaluation's accuracy near the poles draws random_polygons.h's directions.
+  target_link_libraries(spherical_harmonics_test PRIVATE shclip_testing)
   # LTC: the unit tests read the committed table; the accuracy half (label accuracy) compares LTC
   # with the ground truth on polygon lights.
   set(SHCLIP_LTC_TABLE_DEFINITION SHCLIP_LTC_TABLE_PATH="${PROJECT_SOURCE_DIR}/assets/ltc/ggx_ltc_64x64.csv")

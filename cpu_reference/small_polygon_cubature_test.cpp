@@ -143,49 +143,16 @@ TEST(SmallPolygonCubature, FloatRouteLeavesRoomForTheDriversRounding) {
     EXPECT_LE(study.worst_boundary_formulas_ratio[order], thin_polygon_error_factor<float>(order)) << "order " << order;
 }
 
-// Known gap (label known-gap): the core's float target, 1e-5 up to order 20 (README, "Accuracy";
-// met on the accuracy study's 1000 polygons), is missed on this larger set at order 20: 1.14e-5, on
-// a 5e-5 sr polygon near the pole that the small-polygon rule integrates. The rule's error there is
-// the float SH evaluation's (printed below): its forward recurrence loses precision near the poles,
-// and the rule's result inherits it. Orders 17..19 meet it (8.2e-6 at 19); above 20 float has no
+// The core's float target, 1e-5 up to order 20 (README, "Accuracy"), on this larger set. Until the
+// float SH evaluation ran its recurrence about the nearer pole (spherical_harmonics.cpp) it was a
+// known gap: 1.14e-5 at order 20, on a 5e-5 sr polygon near the pole that the small-polygon rule
+// integrates (the rule's error there was the float SH evaluation's). Above order 20 float has no
 // target.
-TEST(FloatTargetKnownGap, Order20MissesTheFloatTargetOnSmallPolygonsNearThePoles) {
-  constexpr double kTarget = 1e-5, kReached = 1.14e-5;
+TEST(SmallPolygonCubature, FloatRouteMeetsTheFloatTargetUpToOrder20) {
+  constexpr int kFloatTargetMaxOrder = 20;
+  constexpr double kTarget = 1e-5;
   const FloatRouteStudy& study = float_route_study();
-  // The float SH evaluation at order 20 against double on the same float directions, by |z|.
-  constexpr int kOrder = 20, kDirections = 100000;
-  testing::SplitMix64 random(20);
-  double worst_near_poles = 0, worst_elsewhere = 0;
-  std::vector<double> worst_near_poles_by_m(kOrder, 0.0);  // by |m|
-  std::vector<double> value_double(kOrder * kOrder);
-  std::vector<float> value_float(kOrder * kOrder);
-  for (int i = 0; i < kDirections; ++i) {
-    const Vector3<float> direction(testing::random_unit_vector(random));
-    evaluate_spherical_harmonics(kOrder, Vector3<double>(direction), value_double.data());
-    evaluate_spherical_harmonics(kOrder, direction, value_float.data());
-    const bool near_poles = std::fabs(direction.z) > 0.9f;
-    double error = 0;
-    for (int l = 0; l < kOrder; ++l)
-      for (int m = -l; m <= l; ++m) {
-        const int k = spherical_harmonic_index(l, m);
-        const double error_lm = std::fabs(value_float[k] - value_double[k]);
-        error = std::max(error, error_lm);
-        if (near_poles) worst_near_poles_by_m[std::abs(m)] = std::max(worst_near_poles_by_m[std::abs(m)], error_lm);
-      }
-    double& worst = near_poles ? worst_near_poles : worst_elsewhere;
-    worst = std::max(worst, error);
-  }
-  std::printf("float SH evaluation at order %d, max |y_float - y_double| over %d directions: %.3g where |z| > 0.9, "
-              "%.3g elsewhere\n", kOrder, kDirections, worst_near_poles, worst_elsewhere);
-  // Why near the poles: at z = +-1 the m = 0 recurrence in l (spherical_harmonics.cpp) has the
-  // constant and the harmonic number H_l as its two solutions, so a rounding error made at band k
-  // grows ~k log(l / k) by band l, ~l^2 eps in all (elsewhere the second solution oscillates,
-  // ~l eps). The low |m| suffer most.
-  std::printf("where |z| > 0.9, by |m| = 0, 1, 2, 3: %.3g, %.3g, %.3g, %.3g\n", worst_near_poles_by_m[0],
-              worst_near_poles_by_m[1], worst_near_poles_by_m[2], worst_near_poles_by_m[3]);
-  for (int order = 17; order <= 19; ++order) EXPECT_LE(study.worst[order], kTarget) << "order " << order;
-  EXPECT_GT(study.worst[20], kTarget) << "the gap closed at order 20";
-  EXPECT_LE(study.worst[20], 2 * kReached);
+  for (int order = 1; order <= kFloatTargetMaxOrder; ++order) EXPECT_LE(study.worst[order], kTarget) << "order " << order;
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include "shclip/errors.h"
+#include "testing/random_polygons.h"
 
 namespace shclip {
 namespace {
@@ -102,6 +105,55 @@ TEST(SphericalHarmonics, FloatAgreesWithDoubleAndStaysFiniteAtOrder40) {
       ASSERT_TRUE(std::isfinite(f[i]));
       EXPECT_NEAR(f[i], d[i], 2e-5) << i;
     }
+  }
+}
+
+// The float evaluation runs the recurrence about the nearer pole (spherical_harmonics.cpp): near
+// z = +-1 the recurrence in z loses ~l^2 eps, and z itself is known only to ~eps. Measured over
+// 100,000 random float directions against double on the same directions, by |z|: the float error
+// near the poles stays within that elsewhere (the recurrence in z gave 2.05e-5 where |z| > 0.9 at
+// order 20, 3.0e-6 elsewhere). Double keeps the recurrence in z; its loss near the poles, printed
+// here against long double, stays far below double's targets (1e-10).
+struct PoleStudy {
+  double float_near_poles = 0, float_elsewhere = 0, double_near_poles = 0, double_elsewhere = 0;
+};
+PoleStudy measure_near_the_poles(int order) {
+  constexpr int kDirections = 100000;
+  testing::SplitMix64 random(20);
+  PoleStudy study;
+  const int count = order * order;
+  std::vector<float> value_float(count);
+  std::vector<double> value_double(count);
+  std::vector<long double> value_long_double(count);
+  for (int i = 0; i < kDirections; ++i) {
+    const Vector3<float> direction(testing::random_unit_vector(random));
+    evaluate_spherical_harmonics(order, direction, value_float.data());
+    evaluate_spherical_harmonics(order, Vector3<double>(direction), value_double.data());
+    evaluate_spherical_harmonics(order, Vector3<long double>(direction), value_long_double.data());
+    double float_error = 0, double_error = 0;
+    for (int k = 0; k < count; ++k) {
+      float_error = std::max(float_error, std::fabs(double(value_float[k]) - value_double[k]));
+      double_error = std::max(double_error, double(std::fabs(value_double[k] - value_long_double[k])));
+    }
+    const bool near_poles = std::fabs(direction.z) > 0.9f;
+    double& worst_float = near_poles ? study.float_near_poles : study.float_elsewhere;
+    double& worst_double = near_poles ? study.double_near_poles : study.double_elsewhere;
+    worst_float = std::max(worst_float, float_error);
+    worst_double = std::max(worst_double, double_error);
+  }
+  std::printf("order %d, max |y - y_reference| over %d directions, where |z| > 0.9 / elsewhere: float %.3g / %.3g, "
+              "double %.3g / %.3g\n", order, kDirections, study.float_near_poles, study.float_elsewhere,
+              study.double_near_poles, study.double_elsewhere);
+  return study;
+}
+
+TEST(SphericalHarmonics, FloatKeepsItsAccuracyNearThePoles) {
+  for (const int order : {20, 40}) {
+    const PoleStudy study = measure_near_the_poles(order);
+    // ~l eps with a constant of a few (values ~sqrt((2l+1)/4pi)): 2.3e-6 at order 20, 4.6e-6 at 40.
+    EXPECT_LE(study.float_near_poles, study.float_elsewhere) << "order " << order;
+    EXPECT_LE(study.float_elsewhere, order * 2e-7) << "order " << order;
+    EXPECT_LE(study.double_near_poles, 1e-12) << "order " << order;
   }
 }
 

@@ -23,7 +23,7 @@ set_tests_properties(baseline_stability_test PROPERTIES LABELS stability TIMEOUT
 # The GPU columns (GLSL on OpenGL and Vulkan, Legendre and ZHF, orders 1..16), opt-in with
 # -DSHCLIP_BUILD_GPU_STABILITY_TESTS=ON: on CPU drivers the shader compiles take most of its time
 # (lavapipe more than 15 minutes on 2 busy cores for the order-16, 32-vertex tier; with
-# GALLIVM_PERF=nopt 505 s for the Legendre and 468 s for the ZHF shader, docs/stability.md), too
+# GALLIVM_PERF=nopt 505 s for the Legendre and 468 s for the ZHF shader, cold, README), too
 # long for CI beside the full parity set. Label gpu, stability. (Its known gaps, three long slivers on the CPU drivers, closed
 # when the small-polygon rule began summing its nodes four at a time: glsl/README.md.)
 if(TARGET shclip_gpu_compute AND SHCLIP_BUILD_GPU_BACKENDS AND SHCLIP_BUILD_GPU_STABILITY_TESTS)

@@ -130,8 +130,9 @@ std::string write_zhf_tables(int max_order) {
   return out.str();
 }
 
-// The recurrence coefficients of spherical_harmonics.cpp (RecurrenceTables), computed the same way:
-// in long double, rounded once to float.
+// The recurrence coefficients of spherical_harmonics.cpp (shclip::spherical_harmonic_diagonal and
+// shclip::spherical_harmonic_recurrence_step, long double), rounded once to float: the float route,
+// the recurrence about the nearer pole.
 std::string write_spherical_harmonics_tables(int max_order) {
   std::ostringstream out;
   write_header(out, "SHCLIP_GENERATED_SPHERICAL_HARMONICS_TABLES",
@@ -140,10 +141,8 @@ std::string write_spherical_harmonics_tables(int max_order) {
                max_order);
   using Long = long double;
   std::vector<float> diagonal, first_off_diagonal;
-  Long q = 1 / std::sqrt(4 * std::numbers::pi_v<Long>);
   for (int m = 0; m < max_order; ++m) {
-    if (m > 0) q *= -std::sqrt(Long(2 * m + 1) / Long(2 * m));
-    diagonal.push_back(static_cast<float>(q));
+    diagonal.push_back(static_cast<float>(shclip::spherical_harmonic_diagonal(m)));
     first_off_diagonal.push_back(static_cast<float>(std::sqrt(Long(2 * m + 3))));
   }
   out << "// Q(m,m) (Condon-Shortley sign) and sqrt(2m+3), for m < SHCLIP_MAX_ORDER.\n";
@@ -158,23 +157,24 @@ std::string write_spherical_harmonics_tables(int max_order) {
     }
     out << "};\n";
   }
-  out << "\n// (a(l,m), b(l,m)) for l >= m + 2: a = sqrt((4l^2-1)/(l^2-m^2)), b = sqrt(((l-1)^2-m^2)/(4(l-1)^2-1)),\n"
+  out << "\n// (a(l,m), r(l,m), a(l,m) - r(l,m)) for l >= m + 2, the recurrence about the pole:\n"
+         "// a = sqrt((4l^2-1)/(l^2-m^2)), r = sqrt((2l+1)(l+m)/((2l-1)(l-m))), a - r = r (l-m-1)/(l+m);\n"
          "// band l >= 2 starting at SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(l) = (l-1)(l-2)/2, entry m.\n"
          "// One padding entry at the end (GLSL has no zero-size arrays).\n"
          "#define SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(band) (((band) - 1) * ((band) - 2) / 2)\n"
-         "const vec2 shclip_spherical_harmonic_recurrence[SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(SHCLIP_MAX_ORDER) + 1] = {\n";
+         "const vec3 shclip_spherical_harmonic_recurrence[SHCLIP_SPHERICAL_HARMONIC_RECURRENCE_OFFSET(SHCLIP_MAX_ORDER) + 1] = {\n";
   for (int l = 2; l < max_order; ++l) {
     out << "#if SHCLIP_MAX_ORDER > " << l << "\n";
     for (int m = 0; m + 2 <= l; ++m) {
-      const Long l2 = Long(l) * l, m2 = Long(m) * m, lm1 = Long(l - 1);
-      const float a = static_cast<float>(std::sqrt((4 * l2 - 1) / (l2 - m2)));
-      const float b = static_cast<float>(std::sqrt((lm1 * lm1 - m2) / (4 * lm1 * lm1 - 1)));
-      out << (m == 0 ? "  " : " ") << "vec2(" << float_literal(a) << ", " << float_literal(b) << "),";
-      if (m % 3 == 2 || m + 2 == l) out << "\n";
+      const shclip::SphericalHarmonicRecurrenceStep step = shclip::spherical_harmonic_recurrence_step(l, m);
+      out << (m == 0 ? "  " : " ") << "vec3(" << float_literal(static_cast<float>(step.a)) << ", "
+          << float_literal(static_cast<float>(step.ratio_at_pole)) << ", "
+          << float_literal(static_cast<float>(step.a_minus_ratio_at_pole)) << "),";
+      if (m % 2 == 1 || m + 2 == l) out << "\n";
     }
     out << "#endif\n";
   }
-  out << "  vec2(0.0, 0.0),  // padding\n};\n\n#endif  // SHCLIP_GENERATED_SPHERICAL_HARMONICS_TABLES\n";
+  out << "  vec3(0.0, 0.0, 0.0),  // padding\n};\n\n#endif  // SHCLIP_GENERATED_SPHERICAL_HARMONICS_TABLES\n";
   return out.str();
 }
 
